@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.20)
+project(jampack VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only, policy-templated athermal simulations of frictionless soft spheres")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(JAMPACK_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(JAMPACK_TOP_LEVEL ON)
+endif()
+option(JAMPACK_BUILD_TESTS "Build the doctest suite" ${JAMPACK_TOP_LEVEL})
+option(JAMPACK_BUILD_EXAMPLES "Build the example programs" ${JAMPACK_TOP_LEVEL})
+option(JAMPACK_BUILD_BENCHMARKS "Build the Google Benchmark programs (target: benchmarks)" ${JAMPACK_TOP_LEVEL})
+option(JAMPACK_NATIVE "Compile examples and benchmarks with -march=native" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+
+include(GNUInstallDirs)
+add_library(jampack INTERFACE)
+add_library(jampack::jampack ALIAS jampack)
+target_include_directories(jampack INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(jampack INTERFACE cxx_std_20)
+target_link_libraries(jampack INTERFACE Eigen3::Eigen Boost::headers Threads::Threads)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(JAMPACK_WARNINGS -Wall -Wextra -Wpedantic)
+
+# ---- install and package export: find_package(jampack CONFIG REQUIRED) ----
+include(CMakePackageConfigHelpers)
+install(TARGETS jampack EXPORT jampackTargets)
+install(DIRECTORY include/jampack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT jampackTargets NAMESPACE jampack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jampack)
+configure_package_config_file(cmake/jampackConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/jampackConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jampack)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/jampackConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/jampackConfig.cmake ${PROJECT_BINARY_DIR}/jampackConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jampack)
+
+if(JAMPACK_BUILD_EXAMPLES)
+  find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+  add_subdirectory(examples)
+endif()
+if(JAMPACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(JAMPACK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

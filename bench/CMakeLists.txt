@@ -1,0 +1,19 @@
+# Google Benchmark programs: `cmake --build build --target benchmarks`, then build/bin/bench_*.
+# They stay out of `all` (Eigen's benchmarks/ do the same) and always build optimized.
+find_package(benchmark REQUIRED)
+add_custom_target(benchmarks)
+
+set(JAMPACK_BENCH_FLAGS -O3 -DNDEBUG)
+if(JAMPACK_NATIVE)
+  list(APPEND JAMPACK_BENCH_FLAGS -march=native)
+endif()
+
+function(jampack_add_benchmark name src)
+  add_executable(${name} EXCLUDE_FROM_ALL ${src})
+  target_link_libraries(${name} PRIVATE jampack::jampack benchmark::benchmark)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${JAMPACK_WARNINGS} ${JAMPACK_BENCH_FLAGS})
+  add_dependencies(benchmarks ${name})
+endfunction()
+
+jampack_add_benchmark(bench_forces scene/bench_forces.cpp)

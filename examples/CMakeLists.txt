@@ -1,0 +1,18 @@
+# Example programs. The tools in tools/ are the command-line programs of jampack
+# (jampack-generate, jampack-measure, ...); the numbered folders are short examples for the docs.
+
+set(JAMPACK_EXAMPLE_FLAGS -O3 -DNDEBUG)
+if(JAMPACK_NATIVE)
+  list(APPEND JAMPACK_EXAMPLE_FLAGS -march=native)
+endif()
+
+function(jampack_add_program name src)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE jampack::jampack Boost::program_options)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+  target_compile_options(${name} PRIVATE ${JAMPACK_WARNINGS} ${JAMPACK_EXAMPLE_FLAGS})
+endfunction()
+
+jampack_add_program(jampack-generate tools/generate.cpp)
+jampack_add_program(jampack-measure tools/measure.cpp)
+jampack_add_program(example-scene-pressure 01_scene_pressure/main.cpp)

@@ -1,0 +1,4 @@
+#pragma once
+/// \file
+/// Initial configurations.
+#include "configuration/random.hpp"

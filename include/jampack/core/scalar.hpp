@@ -1,0 +1,57 @@
+#pragma once
+/// \file
+/// The scalar axis: `double` (fast default), `long double` (x87 80-bit on x86-64, 64-bit
+/// mantissa) and, with <jampack/core/quad.hpp>, a 113-bit quad type. Every position, box length
+/// and reduction of a scene uses its scalar; there is no hidden double anywhere in the physics.
+
+#include <cmath>
+#include <concepts>
+#include <limits>
+#include <type_traits>
+
+namespace jampack {
+
+/// Opt-in trait for floating types that are not `std::floating_point` (the quad type).
+template <class T>
+struct is_real_scalar : std::bool_constant<std::floating_point<T>> {};
+
+/// A real scalar usable in a scene: IEEE-like, with numeric_limits and the usual math functions
+/// reachable by unqualified call (ADL or `using std::sqrt`).
+template <class T>
+concept RealScalar = is_real_scalar<T>::value && std::numeric_limits<T>::is_specialized &&
+                     requires(T a) {
+                       { a + a } -> std::convertible_to<T>;
+                       { a * a } -> std::convertible_to<T>;
+                     };
+
+static_assert(RealScalar<double>);
+static_assert(RealScalar<long double>);
+static_assert(!RealScalar<int>);
+
+/// Human-readable scalar name for summaries and benchmark labels.
+template <class T>
+constexpr const char* scalar_name() {
+  if constexpr (std::is_same_v<T, double>) return "double";
+  else if constexpr (std::is_same_v<T, long double>) return "long-double";
+  else if constexpr (std::is_same_v<T, float>) return "float";
+  else return "quad";
+}
+
+namespace detail {
+
+/// Nearest integer (ties away from zero) as a scalar. A cast instead of std::nearbyint: without
+/// SSE4.1 nearbyint is a library call, and this is on the minimum-image hot path.
+template <class S>
+inline S round_nearest(S s) noexcept {
+  return static_cast<S>(static_cast<long long>(s + (s >= S(0) ? S(0.5) : S(-0.5))));
+}
+
+/// floor as a scalar, by the same cast (arguments here are fractional coordinates of moderate size).
+template <class S>
+inline S floor_fast(S s) noexcept {
+  const auto n = static_cast<long long>(s);
+  return static_cast<S>(s < static_cast<S>(n) ? n - 1 : n);
+}
+
+}  // namespace detail
+}  // namespace jampack

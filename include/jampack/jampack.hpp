@@ -1,0 +1,13 @@
+#pragma once
+/// \file
+/// Everything jampack offers, in one include.
+#include "boundary.hpp"
+#include "core/null_observer.hpp"
+#include "core/random.hpp"
+#include "configuration.hpp"
+#include "dispersity.hpp"
+#include "io.hpp"
+#include "neighbor.hpp"
+#include "observables.hpp"
+#include "potential.hpp"
+#include "scene.hpp"

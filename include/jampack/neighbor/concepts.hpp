@@ -1,0 +1,51 @@
+#pragma once
+/// \file
+/// The neighbor concept. A neighbor policy visits every pair (i < j) whose minimum-image
+/// separation may be shorter than the pair's interaction range, handing the visitor the
+/// separation r_i - r_j. It may visit more pairs (the scene tests the range itself), never fewer.
+/// `prepare` runs before each evaluation and rebuilds whatever the policy keeps (nothing, bins,
+/// or a Verlet list when the particles or the box have moved too far).
+
+#include <concepts>
+
+#include "../boundary/concepts.hpp"
+#include "../core/config.hpp"
+#include "../core/vector.hpp"
+
+namespace jampack {
+
+/// The interaction range of every pair, as the scene sees it: `pair(i, j)` (the potential's
+/// cutoff of D_ij) never exceeds `max`, and never falls below `min`.
+template <class S, class PairFn>
+struct interaction_range {
+  S min;
+  S max;
+  PairFn pair;
+};
+
+namespace detail {
+struct probe_visitor {
+  template <class V>
+  void operator()(index_type, index_type, const V&) const noexcept {}
+};
+template <class S>
+struct probe_range {
+  S operator()(index_type, index_type) const noexcept { return S(1); }
+};
+}  // namespace detail
+
+template <class N, class Box>
+concept NeighborPolicy =
+    Boundary<Box> &&
+    requires(N& nb, const N& cnb, const positions_t<Box::dim, typename Box::scalar_type>& x,
+             const Box& box,
+             const interaction_range<typename Box::scalar_type,
+                                     detail::probe_range<typename Box::scalar_type>>& range) {
+      nb.prepare(x, box, range);
+      cnb.for_each_pair(x, box, detail::probe_visitor{});
+      nb.invalidate();
+      { cnb.skin() } -> std::convertible_to<typename Box::scalar_type>;
+      { N::name() } -> std::convertible_to<const char*>;
+    };
+
+}  // namespace jampack

@@ -1,0 +1,6 @@
+#pragma once
+/// \file
+/// Observables: stress, pressure, shear stress, friction, packing fraction, contacts, Z, Z_NR.
+#include "observables/contacts.hpp"
+#include "observables/packing_fraction.hpp"
+#include "observables/stress.hpp"

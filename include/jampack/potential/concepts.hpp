@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// The pair-potential concept. A potential is a tiny evaluator of V(r; D) for one pair at
+/// distance r with contact distance D = (D_i + D_j)/2; the generic loop of the scene supplies
+/// r and D, so a potential never sees per-particle data (HOOMD's evaluator shape).
+
+#include <concepts>
+#include <type_traits>
+
+#include "../core/scalar.hpp"
+
+namespace jampack {
+
+/// Energy and radial force of one pair. `force_over_r` = -(1/r) dV/dr, so that the force on
+/// particle i from j is `force_over_r * (r_i - r_j)`: positive for a repulsion.
+template <class S>
+struct pair_eval {
+  S energy;
+  S force_over_r;
+};
+
+/// A pair potential with finite range. `evaluate(r, D)` and `stiffness(r, D)` (d2V/dr2) are
+/// called only for 0 < r < cutoff(D); the loop skips every pair beyond the cutoff before the
+/// square root, so outside the range the potential is exactly zero.
+template <class P>
+concept PairPotential =
+    std::is_trivially_copyable_v<P> && RealScalar<typename P::scalar_type> &&
+    requires(const P& p, typename P::scalar_type r, typename P::scalar_type d) {
+      { p.evaluate(r, d) } -> std::same_as<pair_eval<typename P::scalar_type>>;
+      { p.energy(r, d) } -> std::same_as<typename P::scalar_type>;
+      { p.stiffness(r, d) } -> std::same_as<typename P::scalar_type>;
+      { p.cutoff(d) } -> std::same_as<typename P::scalar_type>;
+      { P::name() } -> std::convertible_to<const char*>;
+    };
+
+}  // namespace jampack

@@ -1,0 +1,186 @@
+#pragma once
+/// \file
+/// The scene: the energy landscape U(x) of N soft spheres, composed at compile time from a pair
+/// potential, a dispersity, a boundary and a neighbor policy. Positions are not part of it: they
+/// are a `Dim x N` matrix owned by the caller and passed to every evaluation, as states are kept
+/// apart from systems in Boost.Odeint.
+
+#include <cmath>
+#include <type_traits>
+
+#include "boundary/concepts.hpp"
+#include "core/compensated_sum.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "core/vector.hpp"
+#include "dispersity/concepts.hpp"
+#include "neighbor/concepts.hpp"
+#include "potential/concepts.hpp"
+
+namespace jampack {
+
+/// What one evaluation computes; combine with |. Unrequested work is compiled out.
+enum want : unsigned { want_energy = 1u, want_forces = 2u, want_virial = 4u, want_all = 7u };
+
+/// The result of one evaluation. `virial` is W = sum_{i<j} f_ij (outer) r_ij with r_ij = r_i - r_j
+/// and f_ij the force on i from j; the paper's stress is sigma = -W / V and the pressure
+/// P = tr(W) / (d V), positive for a compressed packing.
+template <int Dim, class S>
+struct evaluation {
+  S energy{0};
+  matrix_t<Dim, S> virial = matrix_t<Dim, S>::Zero();
+  index_type contacts{0};  ///< pairs with r < D_ij (overlapping)
+};
+
+/// Energy landscape of frictionless soft spheres:
+///   U = sum_{i<j} V(|r_ij|; D_ij),  D_ij = (D_i + D_j)/2,  r_ij the minimum image of r_i - r_j.
+/// Units: the potential's epsilon for energy, the dispersity's diameters for length, mass 1.
+template <PairPotential Potential, Dispersity Sizes, Boundary Box, class Neighbors>
+class scene {
+ public:
+  using potential_type = Potential;
+  using dispersity_type = Sizes;
+  using boundary_type = Box;
+  using neighbor_type = Neighbors;
+  using scalar_type = typename Box::scalar_type;
+  static constexpr int dim = Box::dim;
+  using vector_type = vector_t<dim, scalar_type>;
+  using matrix_type = matrix_t<dim, scalar_type>;
+  using positions_type = positions_t<dim, scalar_type>;
+  using evaluation_type = evaluation<dim, scalar_type>;
+
+  static_assert(std::is_same_v<typename Potential::scalar_type, scalar_type>,
+                "the potential's scalar must be the box's scalar: use e.g. harmonic<long double> with "
+                "lees_edwards_box<3, long double>");
+  static_assert(std::is_same_v<typename Sizes::scalar_type, scalar_type>,
+                "the dispersity's scalar must be the box's scalar: use e.g. bidisperse<long double> "
+                "with lees_edwards_box<3, long double>");
+  static_assert(NeighborPolicy<Neighbors, Box>,
+                "Neighbors must be a neighbor policy for this box: all_pairs, cell_list<Dim> or "
+                "verlet_list<Dim, Scalar>");
+
+  scene(Potential potential, Sizes sizes, Box box, Neighbors neighbors = {})
+      : m_box(std::move(box)),
+        m_potential(potential),
+        m_sizes(std::move(sizes)),
+        m_neighbors(std::move(neighbors)) {}
+
+  const Potential& potential() const noexcept { return m_potential; }
+  const Sizes& dispersity() const noexcept { return m_sizes; }
+  /// Mutable sizes (swap moves, inflation): forgets the neighbor list, whose ranges used them.
+  Sizes& mutable_dispersity() noexcept {
+    m_neighbors.invalidate();
+    return m_sizes;
+  }
+  const Box& box() const noexcept { return m_box; }
+  /// Mutable box (shear, rescaling). Neighbor lists follow box changes by themselves.
+  Box& box() noexcept { return m_box; }
+  const Neighbors& neighbors() const noexcept { return m_neighbors; }
+  Neighbors& neighbors() noexcept { return m_neighbors; }
+
+  /// Largest and smallest interaction range over all pairs, and the range of one pair.
+  scalar_type max_range() const noexcept { return m_potential.cutoff(m_sizes.max_diameter()); }
+  scalar_type min_range() const noexcept { return m_potential.cutoff(m_sizes.min_diameter()); }
+  auto range() const noexcept {
+    auto pair = [this](index_type i, index_type j) {
+      return m_potential.cutoff(m_sizes.pair_diameter(i, j));
+    };
+    return interaction_range<scalar_type, decltype(pair)>{min_range(), max_range(), pair};
+  }
+
+  /// Throws `invalid_input` unless x can be simulated here: N >= 2, sizes for N particles,
+  /// finite coordinates, and a box at least twice the interaction range plus skin wide.
+  void check(const positions_type& x) const {
+    using std::isfinite;
+    const auto n = particle_count(x);
+    if (n < 2) detail::throw_invalid("particle count is ", n, "; a scene needs N >= 2");
+    m_sizes.check(n);
+    for (index_type i = 0; i < n; ++i)
+      for (int k = 0; k < dim; ++k)
+        if (!isfinite(x(k, i)))
+          detail::throw_invalid("coordinate ", k, " of particle ", i, " is ", x(k, i), "; coordinates must be finite");
+    check_box();
+  }
+  void check_box() const {
+    const scalar_type reach = max_range() + scalar_type(m_neighbors.skin());
+    if (!(m_box.min_width() > 2 * reach))
+      detail::throw_invalid("box width ", m_box.min_width(), " is not larger than twice the interaction range plus skin (",
+                            reach, "): use more particles or a larger box");
+  }
+
+  /// Calls visit(i, j, d, r2, D_ij) for every pair within its interaction range, d = r_i - r_j
+  /// the minimum image and r2 = |d|^2.
+  template <class Visit>
+  void for_each_interacting_pair(const positions_type& x, Visit&& visit) {
+    check_box();
+    m_neighbors.prepare(x, m_box, range());
+    m_neighbors.for_each_pair(x, m_box, [&](index_type i, index_type j, const vector_type& d) {
+      const scalar_type dij = m_sizes.pair_diameter(i, j);
+      const scalar_type rc = m_potential.cutoff(dij);
+      const scalar_type r2 = d.squaredNorm();
+      if (r2 < rc * rc) visit(i, j, d, r2, dij);
+    });
+  }
+
+  /// One evaluation of what `What` asks for. Forces (if asked) are written to `forces`, resized
+  /// to Dim x N. Energy and virial use blocked compensated sums (core/compensated_sum.hpp).
+  template <unsigned What>
+  evaluation_type compute(const positions_type& x, positions_type* forces = nullptr) {
+    constexpr bool e_on = (What & want_energy) != 0;
+    constexpr bool f_on = (What & want_forces) != 0;
+    constexpr bool w_on = (What & want_virial) != 0;
+    constexpr int n_w = w_on ? dim * (dim + 1) / 2 : 0;
+    if constexpr (f_on) forces->setZero(dim, x.cols());
+    scalar_type* pf = f_on ? forces->data() : nullptr;
+    blocked_sum<scalar_type, 1 + n_w> acc;
+    index_type contacts = 0;
+    for_each_interacting_pair(x, [&](index_type i, index_type j, const vector_type& d, scalar_type r2, scalar_type dij) {
+      using std::sqrt;
+      const scalar_type r = sqrt(r2);
+      const pair_eval<scalar_type> pe = m_potential.evaluate(r, dij);
+      ++contacts;
+      if constexpr (e_on) acc.add(0, pe.energy);
+      if constexpr (f_on || w_on) {
+        const vector_type fij = pe.force_over_r * d;
+        if constexpr (f_on) {
+          for (int k = 0; k < dim; ++k) {
+            pf[dim * i + k] += fij[k];
+            pf[dim * j + k] -= fij[k];
+          }
+        }
+        if constexpr (w_on) {
+          int c = 1;
+          for (int a = 0; a < dim; ++a)
+            for (int b = a; b < dim; ++b) acc.add(c++, fij[a] * d[b]);
+        }
+      }
+      acc.tick();
+    });
+    const auto sums = acc.value();
+    evaluation_type out;
+    out.energy = sums[0];
+    out.contacts = contacts;
+    if constexpr (w_on) {
+      int c = 1;
+      for (int a = 0; a < dim; ++a)
+        for (int b = a; b < dim; ++b) out.virial(a, b) = out.virial(b, a) = sums[static_cast<std::size_t>(c++)];
+    }
+    return out;
+  }
+
+  scalar_type energy(const positions_type& x) { return compute<want_energy>(x).energy; }
+  scalar_type energy_and_forces(const positions_type& x, positions_type& f) {
+    return compute<want_energy | want_forces>(x, &f).energy;
+  }
+  evaluation_type evaluate(const positions_type& x, positions_type& f) { return compute<want_all>(x, &f); }
+  evaluation_type energy_and_virial(const positions_type& x) { return compute<want_energy | want_virial>(x); }
+
+ private:
+  // Box first: it carries the strictest alignment, so empty policies add no padding.
+  Box m_box;
+  Potential m_potential;
+  JAMPACK_NO_UNIQUE_ADDRESS Sizes m_sizes;
+  JAMPACK_NO_UNIQUE_ADDRESS Neighbors m_neighbors;
+};
+
+}  // namespace jampack

@@ -1,0 +1,35 @@
+# Every bad input gives a non-zero exit, a message naming the value, and no output file.
+. "$(dirname "$0")/lib.sh"
+G="$BIN/jampack-generate"
+M="$BIN/jampack-measure"
+
+expect_fail "unrecognised option '--bogus'|unrecognized option '--bogus'" out.data "$G" --bogus 1 --output out.data
+expect_fail "--N is 1" out.data "$G" --N 1 --output out.data
+expect_fail "--phi is 1.5" out.data "$G" --phi 1.5 --output out.data
+expect_fail "--phi is 0" out.data "$G" --phi 0 --output out.data
+expect_fail "--phi is -0.2" out.data "$G" --phi -0.2 --output out.data
+expect_fail "--dim is 4" out.data "$G" --dim 4 --output out.data
+expect_fail "--sizes is 'tri'" out.data "$G" --sizes tri --output out.data
+expect_fail "output" - "$G" --N 10
+expect_fail "cannot open .*nonexistent/x.data" - "$G" --N 10 --output nonexistent/x.data
+
+"$G" --N 100 --phi 0.6 --output good.data > /dev/null
+expect_fail "cannot open input file 'missing.data'" - "$M" --input missing.data
+expect_fail "--precision is 'single'" - "$M" --input good.data --precision single
+expect_fail "--potential is 'lj'" - "$M" --input good.data --potential lj
+
+head -n 40 good.data > truncated.data
+expect_fail "truncated" - "$M" --input truncated.data
+sed '0,/^1 [12] /s/^1 \([12]\) [0-9.e+-]* /1 \1 -1 /' good.data > negdiam.data
+expect_fail "diameter of atom 1 is -1" - "$M" --input negdiam.data
+sed '0,/^2 [12] /s/^2 \([12]\) \([0-9.e+-]*\) \([0-9.e+-]*\) [0-9.e+-]* /2 \1 \2 \3 nan /' good.data > nan.data
+expect_fail "coordinate is nan" - "$M" --input nan.data
+sed 's/^3 \([12]\) [^ ]* /3 \1 oops /' good.data > malformed.data
+expect_fail "diameter 'oops' is not a number" - "$M" --input malformed.data
+printf 'not a data file\n\nhello world\n' > garbage.data
+expect_fail "no 'atoms' count" - "$M" --input garbage.data
+
+# a box too small for the interaction range: 4 particles at phi 0.5
+"$G" --N 4 --phi 0.5 --output tiny.data > /dev/null
+expect_fail "box width .* is not larger than twice the interaction range" - "$M" --input tiny.data
+finish

@@ -1,0 +1,26 @@
+# jampack-generate then jampack-measure, as in the README: the summary lines are present and
+# physically sensible, and the file round trip keeps the packing.
+. "$(dirname "$0")/lib.sh"
+
+"$BIN/jampack-generate" --dim 3 --sizes bd --N 500 --phi 0.66 --seed 1 --output p.data > gen.txt || { echo "generate failed"; exit 1; }
+"$BIN/jampack-measure" --input p.data > m.txt || { echo "measure failed"; exit 1; }
+cat m.txt
+check "N" "$(value_of N m.txt)" "v == 500"
+check "phi" "$(value_of phi m.txt)" "v > 0.6599999 && v < 0.6600001"
+check "pressure" "$(value_of pressure m.txt)" "v > 0"
+check "Z" "$(value_of Z m.txt)" "v > 2"
+for key in energy_per_particle sigma_xz stress_xx stress_yy stress_zz stress_xz Z_NR rattlers mu; do
+  [ -n "$(value_of $key m.txt)" ] && echo "ok: $key present" || { echo "FAIL: no $key"; failures=$((failures + 1)); }
+done
+# the stress trace is -3 P
+check "trace" "$(awk '/^stress_(xx|yy|zz):/ {s += $2} /^pressure:/ {p = $2} END {print s + 3 * p}' m.txt)" "v < 1e-12 && v > -1e-12"
+
+"$BIN/jampack-measure" --input p.data --precision long-double --potential hertzian > mh.txt || { echo "measure long double failed"; exit 1; }
+check "hertzian pressure" "$(value_of pressure mh.txt)" "v > 0"
+
+# 2D polydisperse, extended XYZ
+"$BIN/jampack-generate" --dim 2 --sizes pd --N 300 --phi 0.85 --seed 4 --output q.xyz > /dev/null || { echo "generate 2D failed"; exit 1; }
+"$BIN/jampack-measure" --input q.xyz > q.txt || { echo "measure 2D failed"; exit 1; }
+check "2D phi" "$(value_of phi q.txt)" "v > 0.8499999 && v < 0.8500001"
+[ -n "$(value_of sigma_xy q.txt)" ] && echo "ok: 2D reports sigma_xy" || { echo "FAIL: no sigma_xy"; failures=$((failures + 1)); }
+finish
