@@ -3,4 +3,5 @@
 /// Observables: stress, pressure, shear stress, friction, packing fraction, contacts, Z, Z_NR.
 #include "observables/contacts.hpp"
 #include "observables/packing_fraction.hpp"
+#include "observables/snapshot.hpp"
 #include "observables/stress.hpp"

@@ -93,7 +93,12 @@ class lees_edwards_box {
     if (!isfinite(gamma)) detail::throw_invalid("shear strain is ", gamma, "; it must be finite");
     m_strain = gamma;
     const Scalar t = gamma * m_l[gradient_axis];
-    m_tilt = t - m_l[0] * detail::floor_fast(t * m_inv[0] + Scalar(0.5));
+    Scalar r = t - m_l[0] * detail::floor_fast(t * m_inv[0] + Scalar(0.5));
+    // the floor of a rounded quotient can be off by one at the interval ends: fix it exactly
+    const Scalar half = Scalar(0.5) * m_l[0];
+    if (r < -half) r += m_l[0];
+    if (r >= half) r -= m_l[0];
+    m_tilt = r;
   }
   /// Isotropic rescaling L -> f L at fixed strain (the caller scales the positions with it).
   void scale_by(Scalar f) {

@@ -78,7 +78,7 @@ std::vector<Scalar> inverse_cube_diameters(index_type n, Scalar d_min, Scalar ra
 /// D_min = 1.45 / 2 = 0.725 (D_max = 1.6111...).
 template <class Scalar = double>
 polydisperse<Scalar> paper_polydisperse(index_type n, std::uint64_t seed) {
-  const Scalar ratio = Scalar(0.45);
+  const Scalar ratio = Scalar(45) / Scalar(100);
   const Scalar d_min = (Scalar(1) + ratio) / Scalar(2);  // mean 2 a b/(a+b) = 1 with b = a/ratio
   return polydisperse<Scalar>(inverse_cube_diameters<Scalar>(n, d_min, ratio, seed));
 }

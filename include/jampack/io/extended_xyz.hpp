@@ -82,6 +82,9 @@ configuration_record<S> parse_extended_xyz(const std::string& text, const std::s
   const bool other = r.dim == 3 ? (h[1] != 0 || h[2] != 0 || h[3] != 0 || h[5] != 0 || h[7] != 0)
                                 : (h[1] != 0 || h[2] != 0 || h[5] != 0);
   if (other) throw_invalid(path, ":2: Lattice \"", lattice, "\" is not a box sheared along x only");
+  for (int k = 0; k < r.dim; ++k)
+    if (!(r.lengths[static_cast<std::size_t>(k)] > 0))
+      throw_invalid(path, ":2: box length along axis ", k, " is ", r.lengths[static_cast<std::size_t>(k)], " in Lattice \"", lattice, "\"; it must be > 0");
   if (auto s = value_of("strain"); !s.empty()) r.strain = need_scalar<S>(s, "strain", path, 2);
   else r.strain = r.tilt / r.lengths[static_cast<std::size_t>(r.dim - 1)];
   const auto count = static_cast<std::size_t>(n);

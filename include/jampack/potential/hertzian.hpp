@@ -24,15 +24,17 @@ struct hertzian {
     const Scalar inv_d = Scalar(1) / d;
     const Scalar delta = Scalar(1) - r * inv_d;
     const Scalar delta_3_2 = delta * sqrt(delta);
-    return {Scalar(0.4) * epsilon * delta * delta_3_2, epsilon * delta_3_2 * inv_d / r};
+    return {Scalar(2) / Scalar(5) * epsilon * delta * delta_3_2, epsilon * delta_3_2 * inv_d / r};
   }
   Scalar energy(Scalar r, Scalar d) const noexcept {
     using std::sqrt;
+    if (!(r < d)) return Scalar(0);
     const Scalar delta = Scalar(1) - r / d;
-    return Scalar(0.4) * epsilon * delta * delta * sqrt(delta);
+    return Scalar(2) / Scalar(5) * epsilon * delta * delta * sqrt(delta);
   }
   Scalar stiffness(Scalar r, Scalar d) const noexcept {
     using std::sqrt;
+    if (!(r < d)) return Scalar(0);
     const Scalar delta = Scalar(1) - r / d;
     return Scalar(1.5) * epsilon * sqrt(delta) / (d * d);
   }

@@ -30,10 +30,12 @@ struct power_law {
   }
   Scalar energy(Scalar r, Scalar d) const noexcept {
     using std::pow;
+    if (!(r < d)) return Scalar(0);
     return epsilon / alpha * pow(Scalar(1) - r / d, alpha);
   }
   Scalar stiffness(Scalar r, Scalar d) const noexcept {
     using std::pow;
+    if (!(r < d)) return Scalar(0);
     return (alpha - Scalar(1)) * epsilon * pow(Scalar(1) - r / d, alpha - Scalar(2)) / (d * d);
   }
   constexpr Scalar cutoff(Scalar d) const noexcept { return d; }

@@ -1,0 +1,10 @@
+#pragma once
+/// \file
+/// Minimizers (FIRE, FIRE 2.0, conjugate gradient), convergence policies, and objectives.
+#include "minimize/concepts.hpp"
+#include "minimize/conjugate_gradient.hpp"
+#include "minimize/convergence.hpp"
+#include "minimize/fire.hpp"
+#include "minimize/fire2.hpp"
+#include "minimize/result.hpp"
+#include "objective/energy.hpp"

@@ -1,0 +1,189 @@
+#pragma once
+/// \file
+/// Athermal quasistatic shear (Maloney and Lemaitre 2006; the paper's Methods): each step
+/// applies an affine simple shear x -> x + dgamma z (x + dgamma y in 2D) together with the box
+/// tilt, then relaxes the configuration in the chosen ensemble. Uniform and cyclic strain paths.
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include "../boundary/affine.hpp"
+#include "../core/error.hpp"
+#include "../core/null_observer.hpp"
+#include "../minimize/result.hpp"
+#include "../observables/snapshot.hpp"
+#include "ensemble.hpp"
+
+namespace jampack {
+
+/// One AQS step as observers see it: the strain reached, the relaxation's result, and the
+/// observables of the relaxed configuration.
+template <int Dim, class S>
+struct aqs_record {
+  long step = 0;
+  S gamma = 0;
+  minimize_result<S> relaxation;
+  snapshot<Dim, S> observed;
+};
+
+/// Strain target `gamma`, reached from the box's current strain by one affine step, then a
+/// relaxation. The increment is taken from the target (not accumulated), so a path of many
+/// steps lands exactly on k * dgamma.
+template <class Scene, class Minimizer, class Conv, class Ensemble = constant_volume>
+aqs_record<Scene::dim, typename Scene::scalar_type> aqs_step(Scene& scene, typename Scene::positions_type& x,
+                                                             Minimizer& minimizer, const Conv& conv,
+                                                             typename Scene::scalar_type gamma,
+                                                             const Ensemble& ensemble = {}) {
+  static_assert(ShearableBoundary<typename Scene::boundary_type>,
+                "AQS needs a boundary that can shear: use lees_edwards_box<Dim, Scalar>, not periodic_box");
+  aqs_record<Scene::dim, typename Scene::scalar_type> rec;
+  affine_shear(scene.box(), x, gamma - scene.box().strain());
+  auto objective = ensemble.objective(scene, x);
+  rec.relaxation = minimizer.minimize(objective, conv);
+  rec.gamma = scene.box().strain();
+  rec.observed = measure(scene, x);
+  return rec;
+}
+
+/// Relax in place at the current strain (the step before the first shear step).
+template <class Scene, class Minimizer, class Conv, class Ensemble = constant_volume>
+aqs_record<Scene::dim, typename Scene::scalar_type> relax(Scene& scene, typename Scene::positions_type& x,
+                                                          Minimizer& minimizer, const Conv& conv,
+                                                          const Ensemble& ensemble = {}) {
+  aqs_record<Scene::dim, typename Scene::scalar_type> rec;
+  auto objective = ensemble.objective(scene, x);
+  rec.relaxation = minimizer.minimize(objective, conv);
+  rec.gamma = [&] {
+    if constexpr (ShearableBoundary<typename Scene::boundary_type>) return scene.box().strain();
+    else return typename Scene::scalar_type(0);
+  }();
+  rec.observed = measure(scene, x);
+  return rec;
+}
+
+/// Summary of a strain path.
+template <int Dim, class S>
+struct aqs_result {
+  minimize_status status = minimize_status::converged;  ///< first failure, or converged
+  long steps = 0;
+  long force_evaluations = 0;
+  S max_force = 0;  ///< worst residual over all steps
+  aqs_record<Dim, S> last;
+  /// first strain where sigma_xg exceeded the threshold, and where Z_NR >= 2d (NaN if never)
+  S gamma_stress = std::numeric_limits<S>::quiet_NaN();
+  S gamma_isostatic = std::numeric_limits<S>::quiet_NaN();
+  /// cyclic paths: the first cycle after which every particle returned (0 if never)
+  long absorbing_cycle = 0;
+  long cycles = 0;
+  S last_cycle_displacement = 0;  ///< max |x_i(end) - x_i(start)| of the last cycle
+};
+
+struct aqs_parameters {
+  double dgamma = 1e-4;
+  double gamma_max = 0.3;
+  double stress_threshold = 1e-11;  ///< shear jamming: sigma_xg above this (paper: BD 1e-11, PD 1e-8)
+  bool stop_on_failure = true;      ///< stop at the first step that does not converge
+};
+
+namespace detail {
+
+template <int Dim, class S>
+void accumulate(aqs_result<Dim, S>& out, const aqs_record<Dim, S>& rec, double stress_threshold) {
+  using std::isnan;
+  ++out.steps;
+  out.force_evaluations += rec.relaxation.force_evaluations;
+  out.max_force = std::max(out.max_force, rec.relaxation.max_force);
+  if (!rec.relaxation.converged() && out.status == minimize_status::converged) out.status = rec.relaxation.status;
+  if (isnan(out.gamma_stress) && rec.observed.shear_stress > S(stress_threshold)) out.gamma_stress = rec.gamma;
+  if (isnan(out.gamma_isostatic) && rec.observed.contacts.z_nr >= 2.0 * Dim) out.gamma_isostatic = rec.gamma;
+  out.last = rec;
+}
+
+inline void check_aqs(const aqs_parameters& p) {
+  if (!(p.dgamma > 0) || !std::isfinite(p.dgamma)) throw_invalid("strain step dgamma is ", p.dgamma, "; it must be finite and > 0");
+  if (!(p.gamma_max >= 0) || !std::isfinite(p.gamma_max)) throw_invalid("maximum strain is ", p.gamma_max, "; it must be finite and >= 0");
+}
+
+}  // namespace detail
+
+/// Uniform shear from the current strain gamma_0 to gamma_0 + gamma_max in steps of dgamma.
+/// The observer is called as observer(record, scene, x) after every step.
+template <class Scene, class Minimizer, class Conv, class Ensemble = constant_volume, class Observer = null_observer>
+aqs_result<Scene::dim, typename Scene::scalar_type> aqs_shear(Scene& scene, typename Scene::positions_type& x,
+                                                             Minimizer& minimizer, const Conv& conv,
+                                                             const aqs_parameters& p, const Ensemble& ensemble = {},
+                                                             Observer&& observer = {}) {
+  using S = typename Scene::scalar_type;
+  detail::check_aqs(p);
+  aqs_result<Scene::dim, S> out;
+  const S gamma0 = scene.box().strain();
+  const auto n = static_cast<long>(std::llround(p.gamma_max / p.dgamma));
+  for (long k = 1; k <= n; ++k) {
+    auto rec = aqs_step(scene, x, minimizer, conv, gamma0 + S(k) * S(p.dgamma), ensemble);
+    rec.step = k;
+    detail::accumulate(out, rec, p.stress_threshold);
+    if constexpr (!is_null_observer_v<Observer>) observer(rec, scene, x);
+    if (p.stop_on_failure && !rec.relaxation.converged()) break;
+  }
+  return out;
+}
+
+struct cyclic_parameters {
+  double dgamma = 1e-3;
+  double amplitude = 0.07;         ///< gamma_max of the cycle 0 -> A -> 0 -> -A -> 0
+  long cycles = 10;
+  double return_tolerance = 1e-8;  ///< absorbing: every particle back within this distance
+  bool stop_when_absorbed = false;
+  bool stop_on_failure = true;
+  double stress_threshold = 1e-11;
+};
+
+/// Cyclic shear 0 -> A -> 0 -> -A -> 0 around the current strain, `cycles` times. After each
+/// cycle the configuration is compared with the one at its start (minimum-image displacement
+/// of every particle); the first cycle after which all moved less than return_tolerance is the
+/// absorbing cycle (the state is a limit cycle of period one).
+template <class Scene, class Minimizer, class Conv, class Ensemble = constant_volume, class Observer = null_observer>
+aqs_result<Scene::dim, typename Scene::scalar_type> cyclic_shear(Scene& scene, typename Scene::positions_type& x,
+                                                                Minimizer& minimizer, const Conv& conv,
+                                                                const cyclic_parameters& p,
+                                                                const Ensemble& ensemble = {}, Observer&& observer = {}) {
+  using S = typename Scene::scalar_type;
+  using std::sqrt;
+  detail::check_aqs({p.dgamma, p.amplitude, p.stress_threshold, p.stop_on_failure});
+  if (p.cycles < 0) detail::throw_invalid("cycle count is ", p.cycles, "; it must be >= 0");
+  aqs_result<Scene::dim, S> out;
+  const S gamma0 = scene.box().strain();
+  const long quarter = std::llround(p.amplitude / p.dgamma);
+  // strain at step j of a cycle of 4 quarters: up, down through zero, back up
+  auto target = [&](long j) -> S {
+    const long k = j <= quarter ? j : (j <= 3 * quarter ? 2 * quarter - j : j - 4 * quarter);
+    return gamma0 + S(k) * S(p.dgamma);
+  };
+  long step = 0;
+  for (long c = 1; c <= p.cycles; ++c) {
+    const typename Scene::positions_type start = x;
+    bool failed = false;
+    for (long j = 1; j <= 4 * quarter; ++j) {
+      auto rec = aqs_step(scene, x, minimizer, conv, target(j), ensemble);
+      rec.step = ++step;
+      detail::accumulate(out, rec, p.stress_threshold);
+      if constexpr (!is_null_observer_v<Observer>) observer(rec, scene, x);
+      if (p.stop_on_failure && !rec.relaxation.converged()) { failed = true; break; }
+    }
+    if (failed) break;
+    out.cycles = c;
+    S worst2 = 0;
+    for (Eigen::Index i = 0; i < x.cols(); ++i)
+      worst2 = std::max(worst2, scene.box().minimum_image((x.col(i) - start.col(i)).eval()).squaredNorm());
+    out.last_cycle_displacement = sqrt(worst2);
+    if (out.absorbing_cycle == 0 && out.last_cycle_displacement < S(p.return_tolerance)) {
+      out.absorbing_cycle = c;
+      if (p.stop_when_absorbed) break;
+    }
+  }
+  return out;
+}
+
+}  // namespace jampack

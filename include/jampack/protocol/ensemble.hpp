@@ -1,0 +1,20 @@
+#pragma once
+/// \file
+/// Ensembles: what is held fixed while the configuration relaxes. Each makes the objective a
+/// minimizer works on: the energy U at constant volume, the enthalpy H = U + P V at constant
+/// pressure (objective/enthalpy.hpp). Protocols take an ensemble and never branch on it.
+
+#include "../objective/energy.hpp"
+
+namespace jampack {
+
+/// Constant volume: minimize U over the positions.
+struct constant_volume {
+  static constexpr const char* name() noexcept { return "volume"; }
+  template <class Scene>
+  auto objective(Scene& scene, typename Scene::positions_type& x) const {
+    return energy_objective<Scene>(scene, x);
+  }
+};
+
+}  // namespace jampack
