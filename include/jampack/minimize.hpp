@@ -8,3 +8,4 @@
 #include "minimize/fire2.hpp"
 #include "minimize/result.hpp"
 #include "objective/energy.hpp"
+#include "objective/enthalpy.hpp"

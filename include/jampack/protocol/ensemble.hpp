@@ -5,6 +5,7 @@
 /// pressure (objective/enthalpy.hpp). Protocols take an ensemble and never branch on it.
 
 #include "../objective/energy.hpp"
+#include "../objective/enthalpy.hpp"
 
 namespace jampack {
 
@@ -14,6 +15,18 @@ struct constant_volume {
   template <class Scene>
   auto objective(Scene& scene, typename Scene::positions_type& x) const {
     return energy_objective<Scene>(scene, x);
+  }
+};
+
+/// Constant pressure P*: minimize H = U + P* V over the positions and the volume (shape and
+/// shear strain of the box kept).
+template <class S = double>
+struct constant_pressure {
+  S pressure;
+  static constexpr const char* name() noexcept { return "pressure"; }
+  template <class Scene>
+  auto objective(Scene& scene, typename Scene::positions_type& x) const {
+    return enthalpy_objective<Scene>(scene, x, typename Scene::scalar_type(pressure));
   }
 };
 
