@@ -328,6 +328,31 @@ TEST_CASE_TEMPLATE("neighbor policies match all_pairs through isotropic compress
   }
 }
 
+// Positions are never wrapped by the library: after long shear runs, or when read from a file
+// with image flags, particles sit many periods away from the primary cell. The physics is the
+// same, and so must be the pairs every policy finds.
+TEST_CASE_TEMPLATE("neighbor policies match all_pairs for positions spread over many periods", Case, JT_ALL_NB_CASES) {
+  using S = typename Case::scalar;
+  constexpr int Dim = Case::dim;
+  auto b = random_bench<Case>(Case::dim == 3 ? 200 : 150, S(0.72), S(0.3), 12);
+  b.compare();
+  const auto& box = b.brute.box();
+  rng gen(13);
+  for (index_type i = 0; i < b.x.cols(); ++i)  // a random lattice vector of up to 40 periods per axis
+    for (int k = 0; k < Dim; ++k)
+      b.x.col(i) += S(static_cast<int>(gen.below(81)) - 40) * box.cartesian(vector_t<Dim, S>::Unit(k));
+  b.compare();
+  b.jiggle(gen, S(0.01));
+  b.compare();
+  b.shear(S(0.05));
+  b.compare();
+  b.scale(S(0.995));
+  b.compare();
+  // and wrapped back into the cell (each particle jumps by a lattice vector)
+  wrap_into_box(box, b.x);
+  b.compare();
+}
+
 namespace {
 
 template <class Case>
@@ -355,6 +380,14 @@ struct verlet_fixture {
 
   long builds() const { return s.neighbors().builds(); }
   void same_as_brute() { check_same_pairs(interacting_pairs(brute, x), interacting_pairs(s, x), "verlet_list"); }
+  /// Both ways a scene uses its list (the pair visitor and the energy evaluation, which may run
+  /// a kernel of its own over the list), each checked against all_pairs.
+  void evaluate_both() {
+    same_as_brute();
+    using std::abs;
+    const S e = s.energy(x), e0 = brute.energy(x);
+    CHECK(abs(e - e0) <= 64 * std::numeric_limits<S>::epsilon() * e0);
+  }
 };
 
 }  // namespace
@@ -366,45 +399,46 @@ TEST_CASE_TEMPLATE("verlet_list rebuilds once a particle has moved more than hal
   verlet_fixture<Case> v(120, 0.3);
   const S skin = S(v.skin);
   CHECK(v.builds() == 0);
-  v.same_as_brute();
-  CHECK(v.builds() == 1);
-  v.s.energy(v.x);
-  CHECK(v.builds() == 1);  // nothing moved
+  v.evaluate_both();
+  const long b0 = v.builds();
+  CHECK(b0 >= 1);
+  v.evaluate_both();
+  CHECK(v.builds() == b0);  // nothing moved
   const vector_t<Dim, S> x7 = v.x.col(7);
   vector_t<Dim, S> u = vector_t<Dim, S>::Ones();
   u.normalize();
   v.x.col(7) = x7 + S(0.49) * skin * u;
-  v.same_as_brute();
-  CHECK(v.builds() == 1);
+  v.evaluate_both();
+  CHECK(v.builds() == b0);
   v.x.col(7) = x7 + S(0.51) * skin * u;  // now more than half the skin from where the list was built
-  v.same_as_brute();
-  CHECK(v.builds() == 2);
+  v.evaluate_both();
+  CHECK(v.builds() == b0 + 1);
   // many tiny moves that stay within half the skin of the new reference
   rng gen(4);
   for (int step = 0; step < 10; ++step) {
     for (index_type i = 0; i < v.x.cols(); ++i)
       for (int k = 0; k < Dim; ++k) v.x(k, i) += S(1e-3) * S(2 * gen.uniform() - 1);
-    v.same_as_brute();
+    v.evaluate_both();
   }
-  CHECK(v.builds() == 2);
+  CHECK(v.builds() == b0 + 1);
   // a tiny affine shear step is absorbed by the skin; a large one is not
   affine_shear(v.s.box(), v.x, S(1e-4));
   v.brute.box().shear_by(S(1e-4));
-  v.same_as_brute();
-  CHECK(v.builds() == 2);
+  v.evaluate_both();
+  CHECK(v.builds() == b0 + 1);
   affine_shear(v.s.box(), v.x, S(0.6));
   v.brute.box().shear_by(S(0.6));
-  v.same_as_brute();
-  CHECK(v.builds() == 3);
+  v.evaluate_both();
+  CHECK(v.builds() == b0 + 2);
   // likewise a tiny isotropic compression
   affine_scale(v.s.box(), v.x, S(0.9999));
   v.brute.box().scale_by(S(0.9999));
-  v.same_as_brute();
-  CHECK(v.builds() == 3);
+  v.evaluate_both();
+  CHECK(v.builds() == b0 + 2);
   // invalidate() forgets the list
   v.s.neighbors().invalidate();
-  v.same_as_brute();
-  CHECK(v.builds() == 4);
+  v.evaluate_both();
+  CHECK(v.builds() == b0 + 3);
 }
 
 TEST_CASE_TEMPLATE("changing sizes through mutable_dispersity() invalidates the Verlet list", Case,
@@ -414,7 +448,7 @@ TEST_CASE_TEMPLATE("changing sizes through mutable_dispersity() invalidates the 
                    nb_case<2, long double, sizes_kind::pd>, nb_case<3, long double, sizes_kind::pd>) {
   using S = typename Case::scalar;
   verlet_fixture<Case> v(150, 0.05);
-  v.same_as_brute();
+  v.evaluate_both();
   const long before = v.builds();
   const auto pairs_before = interacting_pairs(v.brute, v.x);
   if constexpr (Case::kind == sizes_kind::bd) {
@@ -432,7 +466,7 @@ TEST_CASE_TEMPLATE("changing sizes through mutable_dispersity() invalidates the 
     v.s.mutable_dispersity() = polydisperse<S>(d);
     v.brute.mutable_dispersity() = polydisperse<S>(d);
   }
-  v.same_as_brute();
+  v.evaluate_both();
   CHECK(v.builds() == before + 1);
   // the change mattered: pairs came into range (or left it) that the old list did not hold
   const auto pairs_after = interacting_pairs(v.brute, v.x);
