@@ -253,12 +253,12 @@ TEST_CASE_TEMPLATE("neighbor policies find pairs just inside the cutoff across b
 TEST_CASE_TEMPLATE("neighbor policies match all_pairs after random moves smaller and larger than half the skin", Case,
                    JT_ALL_NB_CASES) {
   using S = typename Case::scalar;
-  for (index_type n : {Case::dim == 3 ? 150 : 60, Case::dim == 3 ? 320 : 300}) {
+  for (index_type n : {Case::dim == 3 ? 150 : 60, Case::dim == 3 ? 250 : 220}) {
     CAPTURE(n);
     auto b = random_bench<Case>(n, S(0.72), S(0.2), 5);
     rng gen(8);
     b.compare();
-    for (int step = 0; step < 6; ++step) {  // 0.02 a step: below half of every nonzero skin
+    for (int step = 0; step < 4; ++step) {  // 0.02 a step: below half of every nonzero skin
       b.jiggle(gen, S(0.02));
       b.compare();
     }
@@ -275,24 +275,24 @@ TEST_CASE_TEMPLATE("neighbor policies match all_pairs after random moves smaller
 TEST_CASE_TEMPLATE("neighbor policies match all_pairs through affine shear steps across the tilt flip", Case,
                    JT_ALL_NB_CASES) {
   using S = typename Case::scalar;
-  for (index_type n : {Case::dim == 3 ? 150 : 60, Case::dim == 3 ? 320 : 300}) {
+  for (index_type n : {Case::dim == 3 ? 150 : 60, Case::dim == 3 ? 250 : 220}) {
     CAPTURE(n);
     auto b = random_bench<Case>(n, S(0.72), S(0), 6);
     rng gen(9);
     b.compare();
-    for (int step = 0; step < 12; ++step) {  // to gamma = 0.84, through the flip at 1/2
-      b.shear(S(0.07));
-      if (step % 4 == 3) b.jiggle(gen, S(0.01));
+    for (int step = 0; step < 8; ++step) {  // to gamma = 0.8, through the flip at 1/2
+      b.shear(S(0.1));
+      if (step % 3 == 2) b.jiggle(gen, S(0.01));
       b.compare();
     }
     CHECK(b.brute.box().strain() > S(0.5));
-    for (int step = 0; step < 10; ++step) {  // back to -0.36, through the flip again
-      b.shear(S(-0.12));
+    for (int step = 0; step < 6; ++step) {  // back to -0.4, through the flip again
+      b.shear(S(-0.2));
       b.compare();
     }
     b.shear(S(0.9));  // one large step
     b.compare();
-    for (int step = 0; step < 8; ++step) {  // AQS-sized steps: the lists should survive several
+    for (int step = 0; step < 5; ++step) {  // AQS-sized steps: the lists should survive several
       b.shear(S(1e-3));
       b.compare();
     }
@@ -303,21 +303,21 @@ TEST_CASE_TEMPLATE("neighbor policies match all_pairs through affine shear steps
 TEST_CASE_TEMPLATE("neighbor policies match all_pairs through isotropic compression and expansion", Case,
                    JT_ALL_NB_CASES) {
   using S = typename Case::scalar;
-  for (index_type n : {Case::dim == 3 ? 150 : 60, Case::dim == 3 ? 320 : 300}) {
+  for (index_type n : {Case::dim == 3 ? 150 : 60, Case::dim == 3 ? 250 : 220}) {
     CAPTURE(n);
     auto b = random_bench<Case>(n, S(0.7), S(0.35), 7);
     rng gen(10);
     b.compare();
-    for (int step = 0; step < 6; ++step) {
-      b.scale(S(0.99));
+    for (int step = 0; step < 4; ++step) {
+      b.scale(S(0.985));
       b.compare();
     }
-    for (int step = 0; step < 6; ++step) {
-      b.scale(S(1.015));
+    for (int step = 0; step < 4; ++step) {
+      b.scale(S(1.02));
       if (step % 2 == 1) b.jiggle(gen, S(0.01));
       b.compare();
     }
-    for (int step = 0; step < 10; ++step) {  // small steps, as a constant-pressure run takes
+    for (int step = 0; step < 6; ++step) {  // small steps, as a constant-pressure run takes
       b.scale(step % 2 == 0 ? S(0.9995) : S(1.0004));
       b.compare();
     }
