@@ -13,12 +13,12 @@
 namespace tools {
 
 /// --input, or --sizes/--N/--phi/--seed; and the physics choices.
-inline void add_start_options(po::options_description& desc) {
+inline void add_start_options(po::options_description& desc, double default_phi = 0.66) {
   desc.add_options()
       ("input", po::value<std::string>(), "start from this configuration (.data LAMMPS, .xyz extended XYZ)")
       ("sizes", po::value<std::string>()->default_value("bd"), "without --input: mono | bd | pd")
       ("N", po::value<int>()->default_value(500), "without --input: number of particles")
-      ("phi", po::value<double>()->default_value(0.66), "without --input: packing fraction")
+      ("phi", po::value<double>()->default_value(default_phi), "without --input: packing fraction")
       ("seed", po::value<std::uint64_t>()->default_value(1), "without --input: random seed")
       ("dim", po::value<int>()->default_value(3), "without --input: dimension (2 or 3)")
       ("potential", po::value<std::string>()->default_value("harmonic"), "harmonic | hertzian")

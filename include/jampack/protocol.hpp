@@ -1,5 +1,9 @@
 #pragma once
 /// \file
-/// Protocols: AQS shear (uniform, cyclic) in any ensemble.
+/// Protocols: AQS shear (uniform, cyclic) in any ensemble, compression, jamming search.
 #include "protocol/aqs_shear.hpp"
+#include "protocol/compression.hpp"
+#include "protocol/hard_sphere_mc.hpp"
+#include "protocol/jamming_search.hpp"
+#include "protocol/preparation.hpp"
 #include "protocol/ensemble.hpp"

@@ -1,0 +1,66 @@
+#pragma once
+/// \file
+/// Isotropic compression at T = 0: set the packing fraction by an affine rescaling (the same as
+/// inflating every particle instantly, up to the unit of length), then relax the energy.
+/// Rapid quench, and the isotropic equation of state P(phi) by small steps.
+
+#include <cmath>
+#include <vector>
+
+#include "../boundary/affine.hpp"
+#include "../core/error.hpp"
+#include "../core/null_observer.hpp"
+#include "../minimize/result.hpp"
+#include "../observables/packing_fraction.hpp"
+#include "../observables/snapshot.hpp"
+#include "aqs_shear.hpp"
+#include "ensemble.hpp"
+
+namespace jampack {
+
+/// Rescale box and positions so that the packing fraction becomes phi (no relaxation).
+template <class Scene>
+void set_packing_fraction(Scene& scene, typename Scene::positions_type& x, typename Scene::scalar_type phi) {
+  using S = typename Scene::scalar_type;
+  using std::isfinite;
+  if (!(phi > 0 && phi < 1) || !isfinite(phi)) detail::throw_invalid("packing fraction is ", phi, "; it must lie in (0, 1)");
+  const S now = packing_fraction(scene, x);
+  affine_set_packing_fraction(scene.box(), x, now, phi);
+}
+
+/// Rapid quench (the paper's PD protocol): inflate instantly to phi, then minimize the energy.
+template <class Scene, class Minimizer, class Conv>
+aqs_record<Scene::dim, typename Scene::scalar_type> rapid_quench(Scene& scene, typename Scene::positions_type& x,
+                                                                 Minimizer& minimizer, const Conv& conv,
+                                                                 typename Scene::scalar_type phi) {
+  set_packing_fraction(scene, x, phi);
+  return relax(scene, x, minimizer, conv, constant_volume{});
+}
+
+/// Isotropic equation of state: from the current packing fraction, compress in steps of dphi
+/// to phi_target (the last step lands on it exactly), relaxing the energy after each step. The
+/// observer gets (record, scene, x); record.gamma holds the strain (unchanged), observed.phi
+/// the packing fraction. Returns the records, one a step.
+template <class Scene, class Minimizer, class Conv, class Observer = null_observer>
+std::vector<aqs_record<Scene::dim, typename Scene::scalar_type>> isotropic_compression(
+    Scene& scene, typename Scene::positions_type& x, Minimizer& minimizer, const Conv& conv,
+    typename Scene::scalar_type phi_target, double dphi = 1e-4, Observer&& observer = {}) {
+  using S = typename Scene::scalar_type;
+  if (!(dphi > 0)) detail::throw_invalid("compression step dphi is ", dphi, "; it must be > 0");
+  if (!(phi_target > 0 && phi_target < 1)) detail::throw_invalid("target packing fraction is ", phi_target, "; it must lie in (0, 1)");
+  const S phi0 = packing_fraction(scene, x);
+  if (phi_target < phi0) detail::throw_invalid("target packing fraction ", phi_target, " is below the start ", phi0, "; this is a compression");
+  std::vector<aqs_record<Scene::dim, S>> out;
+  const auto steps = static_cast<long>(std::ceil(double((phi_target - phi0) / S(dphi)) - 1e-9));
+  for (long k = 1; k <= steps; ++k) {
+    const S phi = k == steps ? phi_target : phi0 + S(k) * S(dphi);
+    auto rec = rapid_quench(scene, x, minimizer, conv, phi);
+    rec.step = k;
+    if constexpr (!is_null_observer_v<Observer>) observer(rec, scene, x);
+    out.push_back(std::move(rec));
+    if (!out.back().relaxation.converged()) break;
+  }
+  return out;
+}
+
+}  // namespace jampack

@@ -1,0 +1,142 @@
+#pragma once
+/// \file
+/// The jamming-density search of the paper's SI ("Finite size analysis", after Coslovich et al.
+/// 2017): alternate instantaneous compressions and decompressions with energy minimization,
+/// halving the step at each change of state, then a final compression/decompression cycle.
+
+#include <cmath>
+#include <limits>
+
+#include "../core/error.hpp"
+#include "../minimize/result.hpp"
+#include "compression.hpp"
+
+namespace jampack {
+
+struct jamming_parameters {
+  double dphi_start = 5e-4;          ///< first compression step
+  double dphi_min = 1e-6;            ///< bisection ends once the step is below this
+  double jammed_energy = 1e-16;      ///< jammed when E/N > this after minimization
+  double final_compress_step = 1e-5; ///< final cycle: compress in these steps ...
+  double final_compress_energy = 1e-6;  ///< ... until E/N > this,
+  double final_decompress_step = 1e-6;  ///< then decompress in these steps until unjammed
+  bool final_cycle = true;
+  double phi_max = 0.95;             ///< no bracket if compression passes this unjammed
+  double phi_min = 0.05;             ///< no bracket if decompression passes this jammed
+  long max_minimizations = 200000;
+};
+
+enum class jamming_status {
+  converged,         ///< bracket found and the final cycle done
+  no_bracket,        ///< phi_max/phi_min or max_minimizations reached before bracketing
+  minimizer_failed,  ///< bracketed, but some minimization did not converge (classification may be off)
+};
+
+constexpr const char* to_string(jamming_status s) noexcept {
+  switch (s) {
+    case jamming_status::converged: return "converged";
+    case jamming_status::no_bracket: return "no_bracket";
+    case jamming_status::minimizer_failed: return "minimizer_failed";
+  }
+  return "unknown";
+}
+
+template <class S>
+struct jamming_result {
+  jamming_status status = jamming_status::no_bracket;
+  S phi_j = std::numeric_limits<S>::quiet_NaN();  ///< unjamming density of the final decompression
+  S phi_unjammed = std::numeric_limits<S>::quiet_NaN();  ///< bracket: highest unjammed phi seen last
+  S phi_jammed = std::numeric_limits<S>::quiet_NaN();    ///< bracket: lowest jammed phi seen last
+  S energy_per_particle_jammed = 0;  ///< E/N at phi_jammed
+  long minimizations = 0;
+  long force_evaluations = 0;
+  long failed_minimizations = 0;
+};
+
+namespace detail {
+
+inline void check_jamming(const jamming_parameters& p) {
+  auto positive = [](double v, const char* what) {
+    if (!(v > 0) || !std::isfinite(v)) throw_invalid(what, " is ", v, "; it must be finite and > 0");
+  };
+  positive(p.dphi_start, "dphi_start");
+  positive(p.dphi_min, "dphi_min");
+  positive(p.jammed_energy, "jammed_energy");
+  positive(p.final_compress_step, "final_compress_step");
+  positive(p.final_compress_energy, "final_compress_energy");
+  positive(p.final_decompress_step, "final_decompress_step");
+  if (!(p.phi_max > 0 && p.phi_max < 1)) throw_invalid("phi_max is ", p.phi_max, "; it must lie in (0, 1)");
+  if (!(p.phi_min > 0 && p.phi_min < p.phi_max)) throw_invalid("phi_min is ", p.phi_min, "; it must lie in (0, phi_max)");
+}
+
+}  // namespace detail
+
+/// Jamming-density search from the current configuration. Leaves x at phi_j (unjammed, relaxed).
+/// Jammed means E/N > jammed_energy after minimization. The energy is relaxed at each density
+/// from the previous minimum, so the search follows one basin down to its jamming point.
+template <class Scene, class Minimizer, class Conv>
+jamming_result<typename Scene::scalar_type> jamming_search(Scene& scene, typename Scene::positions_type& x,
+                                                           Minimizer& minimizer, const Conv& conv,
+                                                           const jamming_parameters& p = {}) {
+  using S = typename Scene::scalar_type;
+  detail::check_jamming(p);
+  jamming_result<S> out;
+  const S n = S(particle_count(x));
+  S phi = packing_fraction(scene, x);
+  if (!(phi < S(p.phi_max))) detail::throw_invalid("start packing fraction ", phi, " is not below phi_max ", p.phi_max);
+  // relax at phi and classify; false when the budget is spent
+  auto relax_at = [&](S target, bool& jammed, S threshold) -> bool {
+    if (out.minimizations >= p.max_minimizations) return false;
+    auto rec = rapid_quench(scene, x, minimizer, conv, target);
+    ++out.minimizations;
+    out.force_evaluations += rec.relaxation.force_evaluations;
+    if (!rec.relaxation.converged()) ++out.failed_minimizations;
+    jammed = rec.relaxation.value / n > S(threshold);
+    if (jammed) out.energy_per_particle_jammed = rec.relaxation.value / n;
+    phi = target;
+    return true;
+  };
+  bool jammed = false;
+  if (!relax_at(phi, jammed, p.jammed_energy)) return out;
+  S dphi = S(p.dphi_start);
+  bool bracketed = false;
+  S last_unjammed = std::numeric_limits<S>::quiet_NaN(), last_jammed = std::numeric_limits<S>::quiet_NaN();
+  // bisection by alternating sweeps: compress while unjammed, decompress while jammed
+  while (true) {
+    if (jammed) last_jammed = phi; else last_unjammed = phi;
+    if (bracketed && dphi < S(p.dphi_min)) break;
+    const S next = jammed ? phi - dphi : phi + dphi;
+    if (next >= S(p.phi_max) || next <= S(p.phi_min)) return out;
+    const bool was = jammed;
+    if (!relax_at(next, jammed, p.jammed_energy)) return out;
+    if (jammed != was) {
+      bracketed = true;
+      dphi /= 2;
+    }
+  }
+  out.phi_unjammed = last_unjammed;
+  out.phi_jammed = last_jammed;
+  if (p.final_cycle) {
+    // compress in coarse steps until clearly jammed, then decompress finely until unjammed
+    bool deep = false;
+    while (!deep) {
+      const S next = phi + S(p.final_compress_step);
+      if (next >= S(p.phi_max)) return out;
+      if (!relax_at(next, deep, p.final_compress_energy)) return out;
+    }
+    jammed = true;
+    while (jammed) {
+      const S next = phi - S(p.final_decompress_step);
+      if (next <= S(p.phi_min)) return out;
+      const S before = phi;
+      if (!relax_at(next, jammed, p.jammed_energy)) return out;
+      if (jammed) out.phi_jammed = phi; else out.phi_jammed = before;
+    }
+    out.phi_unjammed = phi;
+  }
+  out.phi_j = out.phi_unjammed;
+  out.status = out.failed_minimizations ? jamming_status::minimizer_failed : jamming_status::converged;
+  return out;
+}
+
+}  // namespace jampack

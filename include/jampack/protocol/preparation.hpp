@@ -1,0 +1,120 @@
+#pragma once
+/// \file
+/// Preparation of jammed packings (the paper's Methods, "Protocols to prepare initial
+/// configurations"): (i) for BD, equilibrated hard spheres at phi = 0.363, rapid compression,
+/// then the T = 0 compression/decompression search for phi_J; and mechanical annealing by cyclic
+/// AQS at phi > phi_J, which unjams the packing, followed by the search for its phi_j > phi_J.
+
+#include <cstdint>
+
+#include "../core/error.hpp"
+#include "aqs_shear.hpp"
+#include "compression.hpp"
+#include "hard_sphere_mc.hpp"
+#include "jamming_search.hpp"
+
+namespace jampack {
+
+/// Relax x at phi (1 + margin) and dilate back to phi: the soft-sphere minimum at the slightly
+/// higher density has no overlap beyond round-off, and the dilation opens every contact by a
+/// relative margin/d, so the result is a valid hard-sphere configuration at phi. Returns false
+/// if the relaxed energy is not zero (phi is too dense to be unjammed).
+template <class Scene, class Minimizer, class Conv>
+bool remove_overlaps(Scene& scene, typename Scene::positions_type& x, Minimizer& minimizer, const Conv& conv,
+                     typename Scene::scalar_type phi, double margin = 1e-4) {
+  using S = typename Scene::scalar_type;
+  auto rec = rapid_quench(scene, x, minimizer, conv, phi * S(1 + margin));
+  set_packing_fraction(scene, x, phi);
+  return rec.relaxation.value / S(particle_count(x)) < S(1e-20);
+}
+
+struct preparation_parameters {
+  double phi_hard_spheres = 0.363;  ///< hard-sphere equilibration density
+  long adapt_sweeps = 200;          ///< MC sweeps tuning the step to ~40% acceptance
+  long sweeps = 2000;               ///< MC sweeps at fixed step (detailed balance holds)
+  double quench_phi = 0.60;         ///< rapid compression target before the T = 0 search
+  jamming_parameters search;
+};
+
+template <class S>
+struct preparation_result {
+  hard_sphere_mc_statistics mc;
+  double mc_displacement = 0;
+  jamming_result<S> jamming;
+};
+
+/// Hard-sphere MC at phi_hard_spheres (from any start: overlaps are relaxed away first), rapid
+/// compression to quench_phi with a minimization, then the jamming search. Leaves x at phi_J.
+template <class Scene, class Minimizer, class Conv>
+preparation_result<typename Scene::scalar_type> prepare_at_jamming(Scene& scene, typename Scene::positions_type& x,
+                                                                   Minimizer& minimizer, const Conv& conv,
+                                                                   const preparation_parameters& p, std::uint64_t seed) {
+  using S = typename Scene::scalar_type;
+  preparation_result<S> out;
+  if (!remove_overlaps(scene, x, minimizer, conv, S(p.phi_hard_spheres)))
+    detail::throw_invalid("hard-sphere density ", p.phi_hard_spheres, " is too dense to remove every overlap");
+  {
+    hard_sphere_mc mc(scene.box(), scene.dispersity(), x, seed);
+    mc.run(p.adapt_sweeps, true);
+    mc.reset_statistics();
+    mc.run(p.sweeps, false);
+    out.mc = mc.statistics();
+    out.mc_displacement = double(mc.max_displacement());
+  }
+  scene.neighbors().invalidate();
+  rapid_quench(scene, x, minimizer, conv, S(p.quench_phi));
+  out.jamming = jamming_search(scene, x, minimizer, conv, p.search);
+  return out;
+}
+
+struct annealing_parameters {
+  double phi = 0.655;           ///< annealing density, above phi_J
+  double compress_step = 1e-4;  ///< quasistatic compression from phi_J to phi
+  double amplitude = 0.07;      ///< cyclic strain amplitude gamma_max
+  double dgamma = 1e-3;
+  long max_cycles = 50;
+  double return_tolerance = 1e-8;
+  double unjammed_energy = 1e-16;  ///< E/N below this after annealing: unjammed
+  jamming_parameters search;
+};
+
+template <class S>
+struct annealing_result {
+  long cycles = 0;
+  long absorbing_cycle = 0;
+  S energy_per_particle = 0;  ///< after annealing, at phi
+  bool unjammed = false;
+  long force_evaluations = 0;
+  jamming_result<S> jamming;  ///< the search for phi_j from the annealed packing
+};
+
+/// Mechanical annealing (Das, Vinutha, Sastry, PNAS 2020): compress a packing from its phi_J to
+/// phi in small steps, shear it cyclically 0 -> A -> 0 -> -A -> 0 until the absorbing state (or
+/// max_cycles), then search for the jamming density phi_j of the result. Leaves x at phi_j.
+template <class Scene, class Minimizer, class Conv>
+annealing_result<typename Scene::scalar_type> mechanical_annealing(Scene& scene, typename Scene::positions_type& x,
+                                                                  Minimizer& minimizer, const Conv& conv,
+                                                                  const annealing_parameters& p) {
+  using S = typename Scene::scalar_type;
+  annealing_result<S> out;
+  const S phi0 = packing_fraction(scene, x);
+  if (!(S(p.phi) > phi0)) detail::throw_invalid("annealing density ", p.phi, " is not above the start ", phi0);
+  for (const auto& rec : isotropic_compression(scene, x, minimizer, conv, S(p.phi), p.compress_step))
+    out.force_evaluations += rec.relaxation.force_evaluations;
+  cyclic_parameters cp;
+  cp.dgamma = p.dgamma;
+  cp.amplitude = p.amplitude;
+  cp.cycles = p.max_cycles;
+  cp.return_tolerance = p.return_tolerance;
+  cp.stop_when_absorbed = true;
+  const auto cyc = cyclic_shear(scene, x, minimizer, conv, cp);
+  out.cycles = cyc.cycles;
+  out.absorbing_cycle = cyc.absorbing_cycle;
+  out.force_evaluations += cyc.force_evaluations;
+  out.energy_per_particle = cyc.last.observed.energy_per_particle;
+  out.unjammed = out.energy_per_particle < S(p.unjammed_energy);
+  out.jamming = jamming_search(scene, x, minimizer, conv, p.search);
+  return out;
+}
+
+}  // namespace jampack
