@@ -8,7 +8,9 @@
 /// tilt alone only knows it modulo L_x / L_g). 2D files have zlo zhi = -0.5 0.5 and z = 0; the
 /// shear tilt is xy in 2D and xz in 3D. Density is chosen so that every particle has mass 1.
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -169,7 +171,12 @@ configuration_record<S> parse_lammps_data(const std::string& text, const std::st
       if (got < n) throw_invalid(path, ": file ends after ", got, " of ", natoms, " atoms (truncated?)");
       atoms_done = true;
     } else if (atoms_done) {
-      break;  // Velocities and later sections are not needed
+      // the next section (Velocities, Bonds, ...) is not needed; anything else is a surplus atom
+      static const char* sections[] = {"Velocities", "Masses", "Bonds", "Angles", "Dihedrals", "Impropers",
+                                       "Ellipsoids", "Lines", "Triangles", "Bodies", "Pair", "PairIJ"};
+      const bool section = std::any_of(std::begin(sections), std::end(sections), [&](const char* k) { return w[0] == k; });
+      if (!section) throw_invalid(path, ":", ln, ": Atoms section holds more than the ", natoms, " atoms the header declares");
+      break;
     }
   }
   if (natoms < 0) throw_invalid(path, ": no 'atoms' count line: not a LAMMPS data file");
