@@ -91,7 +91,14 @@ sample_outcome run_sample(const tools::po::variables_map& vm, int k, Minimizer m
     ap.max_cycles = vm["anneal-cycles"].as<long>();
     ap.search = jp;
     if (ap.phi > out.phi_J) {
-      const auto a = mechanical_annealing(scene, x, minimizer, conv, ap);
+      auto a = anneal_by_cyclic_shear(scene, x, minimizer, conv, ap);
+      if (vm.count("output-annealed")) {
+        auto y = x;
+        wrap_into_box(scene.box(), y);
+        write_configuration(indexed_path(vm["output-annealed"].as<std::string>(), k, vm["samples"].as<int>()),
+                            make_record(scene.box(), scene.dispersity(), y));
+      }
+      a.jamming = jamming_search(scene, x, minimizer, conv, ap.search);
       out.phi_j_annealed = double(a.jamming.phi_j);
       out.anneal_cycles = a.cycles;
       out.absorbing_cycle = a.absorbing_cycle;
@@ -243,6 +250,7 @@ int main(int argc, char** argv) {
         ("anneal-amplitude", tools::po::value<double>()->default_value(0.07), "annealing: cyclic strain amplitude")
         ("anneal-dgamma", tools::po::value<double>()->default_value(1e-3), "annealing: strain step")
         ("anneal-cycles", tools::po::value<long>()->default_value(50), "annealing: cycle limit")
+        ("output-annealed", tools::po::value<std::string>(), "annealing: also write the annealed packing at --anneal-phi (before the phi_j search)")
         ("eos-to", tools::po::value<double>(), "after the search: isotropic compression to this phi")
         ("eos-step", tools::po::value<double>()->default_value(1e-4), "isotropic compression step")
         ("csv", tools::po::value<std::string>(), "equation of state, one row a compression step")

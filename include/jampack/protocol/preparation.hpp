@@ -88,13 +88,13 @@ struct annealing_result {
   jamming_result<S> jamming;  ///< the search for phi_j from the annealed packing
 };
 
-/// Mechanical annealing (Das, Vinutha, Sastry, PNAS 2020): compress a packing from its phi_J to
-/// phi in small steps, shear it cyclically 0 -> A -> 0 -> -A -> 0 until the absorbing state (or
-/// max_cycles), then search for the jamming density phi_j of the result. Leaves x at phi_j.
+/// Mechanical annealing (Das, Vinutha, Sastry, PNAS 2020), first half: compress a packing from
+/// its phi_J to phi in small steps and shear it cyclically 0 -> A -> 0 -> -A -> 0 until the
+/// absorbing state (or max_cycles). Leaves x annealed at phi (unjammed if it worked).
 template <class Scene, class Minimizer, class Conv>
-annealing_result<typename Scene::scalar_type> mechanical_annealing(Scene& scene, typename Scene::positions_type& x,
-                                                                  Minimizer& minimizer, const Conv& conv,
-                                                                  const annealing_parameters& p) {
+annealing_result<typename Scene::scalar_type> anneal_by_cyclic_shear(Scene& scene, typename Scene::positions_type& x,
+                                                                    Minimizer& minimizer, const Conv& conv,
+                                                                    const annealing_parameters& p) {
   using S = typename Scene::scalar_type;
   annealing_result<S> out;
   const S phi0 = packing_fraction(scene, x);
@@ -113,6 +113,16 @@ annealing_result<typename Scene::scalar_type> mechanical_annealing(Scene& scene,
   out.force_evaluations += cyc.force_evaluations;
   out.energy_per_particle = cyc.last.observed.energy_per_particle;
   out.unjammed = out.energy_per_particle < S(p.unjammed_energy);
+  return out;
+}
+
+/// Mechanical annealing, whole: anneal_by_cyclic_shear, then the jamming search for the
+/// jamming density phi_j of the annealed packing. Leaves x at phi_j.
+template <class Scene, class Minimizer, class Conv>
+annealing_result<typename Scene::scalar_type> mechanical_annealing(Scene& scene, typename Scene::positions_type& x,
+                                                                  Minimizer& minimizer, const Conv& conv,
+                                                                  const annealing_parameters& p) {
+  auto out = anneal_by_cyclic_shear(scene, x, minimizer, conv, p);
   out.jamming = jamming_search(scene, x, minimizer, conv, p.search);
   return out;
 }
