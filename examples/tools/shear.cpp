@@ -1,15 +1,21 @@
-// jampack-shear: athermal quasistatic shear at constant volume, uniform or cyclic.
+// jampack-shear: athermal quasistatic shear at constant volume or constant pressure, uniform or
+// cyclic.
 //
 //   jampack-shear --input packing.data --minimizer cg --ftol 1e-14 --dgamma 1e-4 --gamma-max 0.3
 //                 --csv shear.csv --output sheared.data   (one command)
 //   jampack-shear --sizes bd --N 500 --phi 0.645 --seed 2 --dgamma 1e-3 --gamma-max 0.3 --csv demo.csv
 //   jampack-shear --input packing.data --cyclic-amplitude 0.07 --cycles 20 --dgamma 1e-3
+//   jampack-shear --input annealed.data --ensemble pressure --pressure 1e-3 --gamma-max 1
 //
 // The start (a file, or a random packing) is relaxed before the first step. One CSV row a step;
 // summary lines at the end; exit 1 when any relaxation failed to converge (after writing
 // everything it had), 2 on bad input.
 
 #include "run_options.hpp"
+
+#include <cmath>
+#include <type_traits>
+#include <vector>
 
 namespace {
 
@@ -34,13 +40,16 @@ void csv_row(std::ostream& o, const aqs_record<Dim, S>& r) {
     << r.relaxation.force_evaluations << "," << r.relaxation.iterations << "," << to_string(r.relaxation.status) << "\n";
 }
 
-template <int Dim, class S, class Pot>
-int shear(const tools::po::variables_map& vm) {
+template <int Dim, class S, class Pot, class Ensemble>
+int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
+  constexpr bool at_pressure = !std::is_same_v<Ensemble, constant_volume>;
   auto record = tools::start_record<S>(vm);
   auto scene = tools::scene_from<Dim, S, Pot>(record, S(vm["skin"].as<double>()));
   auto x = positions_of<Dim>(record);
   scene.check(x);
-  const auto conv = tools::convergence_from(vm);
+  auto conv = tools::convergence_from(vm);
+  if constexpr (at_pressure) conv.pressure_tolerance = vm["ptol"].as<double>();
+  std::vector<double> g_series, phi_series, p_series, s_series, mu_series;
   const double dgamma = vm["dgamma"].as<double>();
   const double amplitude = vm.count("cyclic-amplitude") ? vm["cyclic-amplitude"].as<double>() : 0.0;
   const long cycles = vm["cycles"].as<long>();
@@ -51,12 +60,17 @@ int shear(const tools::po::variables_map& vm) {
   }
   tools::progress_line progress;
   return tools::with_minimizer(vm, [&](auto& minimizer) {
-    auto first = relax(scene, x, minimizer, conv);
+    auto first = relax(scene, x, minimizer, conv, ensemble);
     if (csv.active()) csv_row(csv.stream(), first);
     const S phi_initial = first.observed.phi;
     aqs_result<Dim, S> out;
     auto observer = [&](const aqs_record<Dim, S>& r, const auto&, const auto&) {
       if (csv.active()) csv_row(csv.stream(), r);
+      g_series.push_back(double(r.gamma));
+      phi_series.push_back(double(r.observed.phi));
+      p_series.push_back(double(r.observed.pressure));
+      s_series.push_back(double(r.observed.shear_stress));
+      mu_series.push_back(double(r.observed.mu));
       progress.maybe([&](double t) {
         std::fprintf(stderr, "[jampack-shear %.0fs] step %ld gamma %.6g sigma %.4g P %.4g Z_NR %.3f evals %ld %s\n", t,
                      r.step, double(r.gamma), double(r.observed.shear_stress), double(r.observed.pressure),
@@ -72,13 +86,13 @@ int shear(const tools::po::variables_map& vm) {
         p.return_tolerance = vm["return-tolerance"].as<double>();
         p.stress_threshold = vm["stress-threshold"].as<double>();
         p.stop_when_absorbed = vm["stop-when-absorbed"].as<bool>();
-        out = cyclic_shear(scene, x, minimizer, conv, p, constant_volume{}, observer);
+        out = cyclic_shear(scene, x, minimizer, conv, p, ensemble, observer);
       } else {
         aqs_parameters p;
         p.dgamma = dgamma;
         p.gamma_max = vm["gamma-max"].as<double>();
         p.stress_threshold = vm["stress-threshold"].as<double>();
-        out = aqs_shear(scene, x, minimizer, conv, p, constant_volume{}, observer);
+        out = aqs_shear(scene, x, minimizer, conv, p, ensemble, observer);
       }
     }
     if (out.steps == 0) out.last = first;
@@ -95,8 +109,13 @@ int shear(const tools::po::variables_map& vm) {
     tools::summary("minimizer", minimizer.name());
     tools::summary("precision", scalar_name<S>());
     tools::summary("phi_initial", phi_initial);
+    tools::summary("ensemble", Ensemble::name());
     tools::summary("gamma", out.last.gamma);
     tools::summary("phi", s.phi);
+    if constexpr (at_pressure) {
+      tools::summary("dilation", phi_initial - s.phi);
+      tools::summary("pressure_error", out.last.relaxation.pressure_error);
+    }
     tools::summary("energy_per_particle", s.energy_per_particle);
     tools::summary("pressure", s.pressure);
     tools::summary(Dim == 3 ? "sigma_xz" : "sigma_xy", s.shear_stress);
@@ -104,12 +123,34 @@ int shear(const tools::po::variables_map& vm) {
     tools::summary("Z", s.contacts.z);
     tools::summary("Z_NR", s.contacts.z_nr);
     using std::isnan;
-    if (!isnan(out.gamma_stress)) tools::summary("gamma_j", out.gamma_stress);
+    if (!at_pressure && !isnan(out.gamma_stress)) tools::summary("gamma_j", out.gamma_stress);
     if (!isnan(out.gamma_isostatic)) tools::summary("gamma_isostatic", out.gamma_isostatic);
     if (amplitude > 0) {
       tools::summary("cycles", out.cycles);
       tools::summary("absorbing_cycle", out.absorbing_cycle);
       tools::summary("last_cycle_displacement", out.last_cycle_displacement);
+    }
+    if (amplitude == 0 && g_series.size() >= 10) {
+      const double from = vm.count("steady-from") ? vm["steady-from"].as<double>()
+                                                  : g_series.front() + (g_series.back() - g_series.front()) * 2 / 3;
+      const auto ss = steady_state(g_series, phi_series, p_series, s_series, mu_series, from);
+      tools::summary("stress_peak_gamma", ss.stress_peak.gamma);
+      tools::summary("stress_peak", ss.stress_peak.value);
+      tools::summary("mu_peak_gamma", ss.mu_peak.gamma);
+      tools::summary("mu_peak", ss.mu_peak.value);
+      tools::summary("steady_from", from);
+      tools::summary("steady_state", ss.reached() ? "reached" : "not_reached");
+      if (ss.reached()) {
+        const char* sk = Dim == 3 ? "sigma_xz_s" : "sigma_xy_s";
+        tools::summary("phi_s", ss.phi.mean);
+        tools::summary("phi_s_sem", ss.phi.sem);
+        tools::summary("pressure_s", ss.pressure.mean);
+        tools::summary("pressure_s_sem", ss.pressure.sem);
+        tools::summary(sk, ss.shear_stress.mean);
+        tools::summary(std::string(sk) + "_sem", ss.shear_stress.sem);
+        tools::summary("mu_s", ss.mu.mean);
+        tools::summary("mu_s_sem", ss.mu.sem);
+      }
     }
     tools::summary("steps", out.steps);
     tools::summary("force_evals", out.force_evaluations);
@@ -136,6 +177,10 @@ int main(int argc, char** argv) {
         ("return-tolerance", tools::po::value<double>()->default_value(1e-8), "cyclic: absorbing when every particle returns within this")
         ("stop-when-absorbed", tools::po::value<bool>()->default_value(true), "cyclic: stop at the absorbing cycle")
         ("stress-threshold", tools::po::value<double>()->default_value(1e-11), "gamma_j: first strain with sigma_xz above this (paper: BD 1e-11, PD 1e-8)")
+        ("ensemble", tools::po::value<std::string>()->default_value("volume"), "volume (minimize U) | pressure (minimize H = U + P V)")
+        ("pressure", tools::po::value<double>(), "--ensemble pressure: the imposed pressure P > 0")
+        ("ptol", tools::po::value<double>()->default_value(1e-4), "--ensemble pressure: converged when also |P - P*| / P* < ptol")
+        ("steady-from", tools::po::value<double>(), "steady-state window starts at this strain (default: the last third)")
         ("csv", tools::po::value<std::string>(), "time series, one row a step")
         ("output", tools::po::value<std::string>(), "final configuration (.data or .xyz)");
     tools::po::variables_map vm;
@@ -150,7 +195,20 @@ int main(int argc, char** argv) {
     const auto& mname = vm["minimizer"].as<std::string>();
     if (mname != "fire" && mname != "fire2" && mname != "cg")
       jampack::detail::throw_invalid("--minimizer is '", mname, "'; choose fire, fire2 or cg");
+    const auto& ensemble = vm["ensemble"].as<std::string>();
+    if (ensemble != "volume" && ensemble != "pressure")
+      jampack::detail::throw_invalid("--ensemble is '", ensemble, "'; choose volume or pressure");
+    if (ensemble == "pressure") {
+      if (!vm.count("pressure")) jampack::detail::throw_invalid("--ensemble pressure needs --pressure P");
+      const double p = vm["pressure"].as<double>();
+      if (!(p > 0) || !std::isfinite(p)) jampack::detail::throw_invalid("--pressure is ", p, "; it must be finite and > 0");
+      if (!(vm["ptol"].as<double>() > 0)) jampack::detail::throw_invalid("--ptol is ", vm["ptol"].as<double>(), "; it must be > 0");
+    }
     return tools::dispatch(tools::start_dimension(vm), vm["precision"].as<std::string>(), vm["potential"].as<std::string>(),
-                           [&]<int Dim, class S, class Pot>() { return shear<Dim, S, Pot>(vm); });
+                           [&]<int Dim, class S, class Pot>() {
+                             if (ensemble == "pressure")
+                               return shear<Dim, S, Pot>(vm, constant_pressure<S>{S(vm["pressure"].as<double>())});
+                             return shear<Dim, S, Pot>(vm, constant_volume{});
+                           });
   });
 }

@@ -4,4 +4,5 @@
 #include "observables/contacts.hpp"
 #include "observables/packing_fraction.hpp"
 #include "observables/snapshot.hpp"
+#include "observables/steady_state.hpp"
 #include "observables/stress.hpp"
