@@ -136,8 +136,14 @@ class scene {
     index_type contacts = 0;
     for_each_interacting_pair(x, [&](index_type i, index_type j, const vector_type& d, scalar_type r2, scalar_type dij) {
       using std::sqrt;
-      const scalar_type r = sqrt(r2);
-      const pair_eval<scalar_type> pe = m_potential.evaluate(r, dij);
+      pair_eval<scalar_type> pe;
+      if constexpr (BatchedPairPotential<Potential>) {
+        // one square root and two divisions (1/r, 1/D) instead of the evaluate(r, D) route's
+        // square root and three
+        pe = m_potential.evaluate_rinv(r2, scalar_type(1) / sqrt(r2), scalar_type(1) / dij);
+      } else {
+        pe = m_potential.evaluate(sqrt(r2), dij);
+      }
       ++contacts;
       if constexpr (e_on) acc.add(0, pe.energy);
       if constexpr (f_on || w_on) {

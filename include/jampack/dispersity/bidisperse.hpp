@@ -39,6 +39,10 @@ class bidisperse {
   }
 
   Scalar diameter(index_type i) const noexcept { return m_table[2 * m_types[i]]; }
+  /// Size classes are the types: D_ij = class_pair_diameter(type_i, type_j).
+  static constexpr int class_count = 2;
+  int size_class(index_type i) const noexcept { return m_types[static_cast<std::size_t>(i)]; }
+  Scalar class_pair_diameter(int a, int b) const noexcept { return m_table[a + b]; }
   Scalar pair_diameter(index_type i, index_type j) const noexcept {
     return m_table[m_types[i] + m_types[j]];
   }
@@ -67,6 +71,6 @@ class bidisperse {
   std::vector<std::uint8_t> m_types;
   Scalar m_table[3] = {1, Scalar(1.2), Scalar(1.4)};
 };
-static_assert(SwappableDispersity<bidisperse<>>);
+static_assert(SwappableDispersity<bidisperse<>> && ClassedDispersity<bidisperse<>>);
 
 }  // namespace jampack

@@ -23,6 +23,18 @@ concept Dispersity = RealScalar<typename D::scalar_type> &&
       { D::name() } -> std::convertible_to<const char*>;
     };
 
+/// A dispersity of at most two size classes: `size_class(i)` is 0 or 1 (below `class_count`) and
+/// the contact distance of a pair depends on the classes only, D_ij =
+/// `class_pair_diameter(c_i, c_j)`. The scene's loops then read D_ij, 1/D_ij and the cutoff from
+/// tables of class_count^2 entries (one division per evaluation instead of one per pair), and
+/// the packed kernel looks them up in registers.
+template <class D>
+concept ClassedDispersity = Dispersity<D> && requires(const D& d, index_type i, int c) {
+  { d.size_class(i) } -> std::convertible_to<int>;
+  { D::class_count } -> std::convertible_to<int>;
+  { d.class_pair_diameter(c, c) } -> std::same_as<typename D::scalar_type>;
+} && (D::class_count >= 1 && D::class_count <= 2);
+
 /// A dispersity whose particles can exchange sizes (swap Monte Carlo).
 template <class D>
 concept SwappableDispersity = Dispersity<D> && requires(D& d, index_type i, index_type j) {

@@ -17,8 +17,12 @@ struct monodisperse {
   static constexpr Scalar max_diameter() noexcept { return Scalar(1); }
   static constexpr Scalar min_diameter() noexcept { return Scalar(1); }
   static constexpr void check(index_type) noexcept {}
+  /// One size class.
+  static constexpr int class_count = 1;
+  static constexpr int size_class(index_type) noexcept { return 0; }
+  static constexpr Scalar class_pair_diameter(int, int) noexcept { return Scalar(1); }
 };
-static_assert(Dispersity<monodisperse<>>);
+static_assert(Dispersity<monodisperse<>> && ClassedDispersity<monodisperse<>>);
 static_assert(sizeof(monodisperse<>) == 1 && std::is_empty_v<monodisperse<>>);
 
 }  // namespace jampack

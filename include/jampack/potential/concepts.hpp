@@ -33,4 +33,15 @@ concept PairPotential =
       { P::name() } -> std::convertible_to<const char*>;
     };
 
+/// A pair potential that also evaluates a pair from r^2, 1/r and 1/D: `evaluate_rinv(r2, rinv,
+/// inv_d)` returns what `evaluate(r, D)` returns, up to rounding. It is a template over the
+/// arithmetic type, so the scene's loops spend one reciprocal square root per pair and no
+/// division (1/D comes from a table), and the packed kernel runs the very same formula on SIMD
+/// lanes (core/simd.hpp): the potential stays a few lines of physics. The formula may be
+/// evaluated for pairs beyond the cutoff, whose results the loop discards, so it must not trap.
+template <class P>
+concept BatchedPairPotential = PairPotential<P> && requires(const P& p, typename P::scalar_type s) {
+  { p.evaluate_rinv(s, s, s) } -> std::same_as<pair_eval<typename P::scalar_type>>;
+};
+
 }  // namespace jampack

@@ -23,6 +23,13 @@ struct harmonic {
     const Scalar delta = Scalar(1) - r * inv_d;  // dimensionless overlap
     return {Scalar(0.5) * epsilon * delta * delta, epsilon * delta * inv_d / r};
   }
+  /// The same from r^2, rinv = 1/r and inv_d = 1/D, for scalars and SIMD lanes alike:
+  /// delta = 1 - r^2 rinv / D and -(1/r) dV/dr = epsilon delta / (D r).
+  template <class V>
+  constexpr pair_eval<V> evaluate_rinv(const V& r2, const V& rinv, const V& inv_d) const noexcept {
+    const V delta = V(Scalar(1)) - r2 * rinv * inv_d;
+    return {(Scalar(0.5) * epsilon) * (delta * delta), (epsilon * inv_d) * (delta * rinv)};
+  }
   constexpr Scalar energy(Scalar r, Scalar d) const noexcept {
     const Scalar delta = Scalar(1) - r / d;
     return Scalar(0.5) * epsilon * delta * delta;
@@ -32,5 +39,6 @@ struct harmonic {
 };
 static_assert(PairPotential<harmonic<double>>);
 static_assert(PairPotential<harmonic<long double>>);
+static_assert(BatchedPairPotential<harmonic<double>> && BatchedPairPotential<harmonic<long double>>);
 
 }  // namespace jampack
