@@ -17,3 +17,11 @@ function(jampack_add_benchmark name src)
 endfunction()
 
 jampack_add_benchmark(bench_forces scene/bench_forces.cpp)
+
+# The benchmark packings as LAMMPS data files, for bench/lammps/run.sh.
+add_executable(bench-write-packing EXCLUDE_FROM_ALL lammps/write_packing.cpp)
+target_link_libraries(bench-write-packing PRIVATE jampack::jampack)
+target_include_directories(bench-write-packing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(bench-write-packing PRIVATE ${JAMPACK_WARNINGS} ${JAMPACK_BENCH_FLAGS})
+add_dependencies(benchmarks bench-write-packing)
+jampack_add_benchmark(bench_aqs protocol/bench_aqs.cpp)

@@ -9,3 +9,4 @@
 #include "minimize/result.hpp"
 #include "objective/energy.hpp"
 #include "objective/enthalpy.hpp"
+#include "objective/traced.hpp"

@@ -59,7 +59,7 @@ class conjugate_gradient {
     long since_restart = 0;
     detail::progress_monitor<S> progress(m_p.stall_window);
     for (long it = 0;; ++it) {
-      measure_residual(obj, conv, res);
+      res.max_force = detail::max_component(obj.particle_forces());  // full measures once, at the end
       res.iterations = it;
       if (!isfinite(res.value) || !isfinite(res.max_force)) { res.status = minimize_status::non_finite; break; }
       if (conv(obj)) { res.status = minimize_status::converged; break; }
@@ -78,11 +78,11 @@ class conjugate_gradient {
       f0 = obj.forces();
       const S phi0 = res.value;
       const line_outcome ls = line_search(obj, q, q0, d, phi0, slope, alpha, res.value);
-      if (ls == line_outcome::no_motion) { q = q0; res.value = obj.evaluate(); res.status = minimize_status::stalled; measure_residual(obj, conv, res); break; }
+      if (ls == line_outcome::no_motion) { q = q0; res.value = obj.evaluate(); res.status = minimize_status::stalled; break; }
       if (ls == line_outcome::failed) {
         q = q0;
         res.value = obj.evaluate();
-        if (steepest) { res.status = minimize_status::stalled; measure_residual(obj, conv, res); break; }
+        if (steepest) { res.status = minimize_status::stalled; break; }
         d = obj.forces();  // restart along steepest descent
         steepest = true;
         alpha_prev = 0;
@@ -102,6 +102,7 @@ class conjugate_gradient {
         steepest = false;
       }
     }
+    measure_residual(obj, conv, res);
     return res;
   }
 

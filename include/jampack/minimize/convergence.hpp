@@ -16,7 +16,7 @@ namespace detail {
 template <class F>
 auto max_component(const F& f) {
   using S = typename F::Scalar;
-  return f.size() ? f.cwiseAbs().maxCoeff() : S(0);
+  return f.size() ? f.cwiseAbs().template maxCoeff<Eigen::PropagateNaN>() : S(0);  // NaN forces must show
 }
 template <class F>
 double fraction_balanced(const F& f, double threshold) {

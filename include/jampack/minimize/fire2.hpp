@@ -53,7 +53,7 @@ class fire2 {
     res.value = obj.evaluate();
     detail::progress_monitor<S> progress(m_p.stall_window);
     for (long it = 0;; ++it) {
-      measure_residual(obj, conv, res);
+      res.max_force = detail::max_component(obj.particle_forces());  // full measures once, at the end
       res.iterations = it;
       if (!isfinite(res.value) || !isfinite(res.max_force)) { res.status = minimize_status::non_finite; break; }
       if (conv(obj)) { res.status = minimize_status::converged; break; }
@@ -89,6 +89,7 @@ class fire2 {
       q += step;
       res.value = obj.evaluate();
     }
+    measure_residual(obj, conv, res);
     return res;
   }
 
