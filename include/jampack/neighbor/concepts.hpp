@@ -7,6 +7,8 @@
 /// or a Verlet list when the particles or the box have moved too far).
 
 #include <concepts>
+#include <cstdint>
+#include <type_traits>
 
 #include "../boundary/concepts.hpp"
 #include "../core/config.hpp"
@@ -32,6 +34,9 @@ template <class S>
 struct probe_range {
   S operator()(index_type, index_type) const noexcept { return S(1); }
 };
+struct probe_tag {
+  std::uint64_t operator()(index_type) const noexcept { return 0; }
+};
 }  // namespace detail
 
 template <class N, class Box>
@@ -46,6 +51,20 @@ concept NeighborPolicy =
       nb.invalidate();
       { cnb.skin() } -> std::convertible_to<typename Box::scalar_type>;
       { N::name() } -> std::convertible_to<const char*>;
+    };
+
+/// A neighbor policy that can also hand its list, in double precision, to the scene's packed
+/// kernel: `prepare_packed<W, Ghosts>(x, box, range, tag)` prepares, lays the list out in slices
+/// of W lanes and loads an internal copy of the positions tagged with `tag(i)`, the size class of
+/// particle i (neighbor/detail/packed_pairs.hpp), or returns false when it cannot; `packed()`
+/// gives the layout. verlet_list<Dim, double> is one.
+template <class N, class Box>
+concept PackedNeighborPolicy =
+    NeighborPolicy<N, Box> && std::is_same_v<typename Box::scalar_type, double> &&
+    requires(N& nb, const positions_t<Box::dim, double>& x, const Box& box,
+             const interaction_range<double, detail::probe_range<double>>& range) {
+      { nb.template prepare_packed<1, false>(x, box, range, detail::probe_tag{}) } -> std::same_as<bool>;
+      nb.packed();
     };
 
 }  // namespace jampack

@@ -4,11 +4,15 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "concepts.hpp"
 #include "detail/cell_grid.hpp"
+#include "detail/packed_pairs.hpp"
 
 namespace jampack {
 
@@ -24,6 +28,11 @@ namespace jampack {
 /// [r_min, r_max]; `prepare` rebuilds when that fails. At fixed box this is the textbook rule
 /// "rebuild when a particle has moved more than half the skin"; an AQS strain step of 1e-4 or an
 /// enthalpy volume step consumes only its share of the skin instead of forcing a rebuild.
+///
+/// Packed form. In double precision each build also records the lattice image of every pair,
+/// and the scene's packed kernel asks for the list laid out in sliced rows of W lanes over an
+/// internal copy of the positions with ghost images (neighbor/detail/packed_pairs.hpp), made
+/// from the half list once per build. The half list stays what `for_each_pair` visits.
 template <int Dim, class Scalar = double>
 class verlet_list {
  public:
@@ -45,6 +54,40 @@ class verlet_list {
     if (!m_valid || x.cols() != m_x0.cols() || !still_complete(x, box, range)) build(x, box, range);
   }
 
+  /// `prepare`, then the packed form of the list for a kernel of `Width` lanes (with ghost images
+  /// unless `Ghosts` is false), its position rows loaded from x with `tag(i)` the size class of
+  /// particle i. While the list holds, the rebuild test runs inside the row loading, so x is read
+  /// once per evaluation. False when the list cannot be packed (more than 255 distinct lattice
+  /// images, from positions spread over many periods): the caller then loops over
+  /// `for_each_pair`. Double precision only.
+  template <int Width, bool Ghosts, class Box, class Range, class Tag>
+  bool prepare_packed(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range, Tag&& tag) {
+    static_assert(std::is_same_v<Scalar, double>, "the packed list holds doubles");
+    const bool packed_now = m_valid && x.cols() == m_x0.cols() && m_packed_build == m_builds &&
+                            m_packed.width() == Width && m_packed.ghosts() == Ghosts;
+    if (packed_now) {
+      const auto b = budget(box, range);
+      const double u2 = m_packed.load(x, box, m_images.images(), &m_x0, b.deformation, b.same_box);
+      if (b.room >= 0 && u2 <= b.room * b.room) return true;
+      build(x, box, range);
+    } else {
+      prepare(x, box, range);
+    }
+    if (m_images.overflowed()) return false;
+    if (m_packed_build != m_builds || m_packed.width() != Width || m_packed.ghosts() != Ghosts) {
+      m_packed.build(Width, Ghosts, static_cast<index_type>(x.cols()), m_grid.particles(), m_begin, m_neighbors,
+                     m_codes, m_images);
+      m_packed.write_tags(tag);
+      m_packed_build = m_builds;
+    }
+    m_packed.load(x, box, m_images.images(), nullptr, matrix_t<Dim, double>::Identity(), true);
+    return true;
+  }
+  detail::packed_pairs<Dim>& packed() noexcept { return m_packed; }
+  const detail::packed_pairs<Dim>& packed() const noexcept { return m_packed; }
+  /// The lattice images of the ghosts, in the basis of the box's affine matrix at the build.
+  const std::vector<std::array<long long, Dim>>& packed_images() const noexcept { return m_images.images(); }
+
   template <class Box, class Visit>
   void for_each_pair(const positions_t<Dim, Scalar>& x, const Box& box, Visit&& visit) const {
     const auto n = static_cast<index_type>(x.cols());
@@ -63,29 +106,69 @@ class verlet_list {
   }
 
  private:
+  /// What the rebuild rule allows since the build: the deformation F = A A_0^-1 and the largest
+  /// non-affine displacement `room` = ((s_min - 1) r + s_min skin) / 2 (negative: rebuild).
+  struct displacement_budget {
+    matrix_t<Dim, Scalar> deformation;
+    bool same_box;
+    Scalar room;
+  };
+  template <class Box, class Range>
+  displacement_budget budget(const Box& box, const Range& range) const {
+    const matrix_t<Dim, Scalar> a = box.affine_matrix();
+    displacement_budget b{matrix_t<Dim, Scalar>::Identity(), a == m_a0, m_skin / 2};
+    if (!b.same_box) {
+      b.deformation = a * m_a0_inv;
+      const Scalar s_min = Eigen::JacobiSVD<matrix_t<Dim, Scalar>>(b.deformation).singularValues().minCoeff();
+      const Scalar r = s_min < 1 ? range.max : range.min;
+      b.room = ((s_min - 1) * r + s_min * m_skin) / 2;
+    }
+    return b;
+  }
+
   template <class Box, class Range>
   bool still_complete(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range) const {
-    using std::sqrt;
-    const matrix_t<Dim, Scalar> a = box.affine_matrix();
-    const bool same_box = (a == m_a0);
-    const matrix_t<Dim, Scalar> f = same_box ? matrix_t<Dim, Scalar>::Identity() : (a * m_a0_inv).eval();
-    const Scalar s_min =
-        same_box ? Scalar(1) : Eigen::JacobiSVD<matrix_t<Dim, Scalar>>(f).singularValues().minCoeff();
+    const displacement_budget b = budget(box, range);
+    if (!(b.room >= 0)) return false;
+    // max_i |x_i - F x_i(0)|^2, over raw arrays (an Eigen column loop costs twice as much)
     Scalar delta2 = 0;
-    const auto n = x.cols();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Scalar u2 = same_box ? (x.col(i) - m_x0.col(i)).squaredNorm()
-                                 : (x.col(i) - f * m_x0.col(i)).squaredNorm();
-      delta2 = u2 > delta2 ? u2 : delta2;
+    const auto n = static_cast<std::ptrdiff_t>(x.cols());
+    const Scalar* px = x.data();
+    const Scalar* p0 = m_x0.data();
+    if (b.same_box) {
+      for (std::ptrdiff_t k = 0; k < n; ++k) {
+        Scalar u2 = 0;
+        for (int a = 0; a < Dim; ++a) {
+          const Scalar u = px[Dim * k + a] - p0[Dim * k + a];
+          u2 += u * u;
+        }
+        delta2 = u2 > delta2 ? u2 : delta2;
+      }
+    } else {
+      const matrix_t<Dim, Scalar>& f = b.deformation;
+      for (std::ptrdiff_t k = 0; k < n; ++k) {
+        Scalar u2 = 0;
+        for (int a = 0; a < Dim; ++a) {
+          Scalar u = px[Dim * k + a];
+          for (int c = 0; c < Dim; ++c) u -= f(a, c) * p0[Dim * k + c];
+          u2 += u * u;
+        }
+        delta2 = u2 > delta2 ? u2 : delta2;
+      }
     }
-    const Scalar two_delta = 2 * sqrt(delta2);
-    const Scalar r = s_min < 1 ? range.max : range.min;
-    return (s_min - 1) * r + s_min * m_skin - two_delta >= 0;
+    return delta2 <= b.room * b.room;
   }
 
   template <class Box, class Range>
   void build(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range) {
+    using std::round;
     const auto n = static_cast<index_type>(x.cols());
+    m_a0 = box.affine_matrix();
+    m_a0_inv = m_a0.inverse();
+    // lattice images of the pairs, for the ghosts of a packed form (double lists only)
+    constexpr bool images = std::is_same_v<Scalar, double>;
+    m_images.clear();
+    m_codes.clear();
     m_grid.build(x, box, range.max + m_skin);
     const auto& p = m_grid.particles();
     m_begin.assign(static_cast<std::size_t>(n) + 1, 0);
@@ -97,15 +180,24 @@ class verlet_list {
           const index_type j = p[static_cast<std::size_t>(b)];
           if (j <= i) continue;
           const Scalar cut = range.pair(i, j) + m_skin;
-          if (box.minimum_image((xi - x.col(j)).eval()).squaredNorm() < cut * cut)
-            m_neighbors.push_back(j);
+          const vector_t<Dim, Scalar> raw = xi - x.col(j);
+          const vector_t<Dim, Scalar> d = box.minimum_image(raw);
+          if (!(d.squaredNorm() < cut * cut)) continue;
+          m_neighbors.push_back(j);
+          if constexpr (images) {
+            // the lattice vector raw - d in the basis of the build's affine matrix
+            std::array<long long, Dim> img{};
+            if (d != raw) {
+              const vector_t<Dim, Scalar> nu = m_a0_inv * (raw - d);
+              for (int k = 0; k < Dim; ++k) img[static_cast<std::size_t>(k)] = static_cast<long long>(round(nu[k]));
+            }
+            m_codes.push_back(m_images.code(img));
+          }
         }
       });
       m_begin[static_cast<std::size_t>(i) + 1] = static_cast<index_type>(m_neighbors.size());
     }
     m_x0 = x;
-    m_a0 = box.affine_matrix();
-    m_a0_inv = m_a0.inverse();
     m_valid = true;
     ++m_builds;
   }
@@ -119,6 +211,11 @@ class verlet_list {
   positions_t<Dim, Scalar> m_x0;
   matrix_t<Dim, Scalar> m_a0 = matrix_t<Dim, Scalar>::Identity();
   matrix_t<Dim, Scalar> m_a0_inv = matrix_t<Dim, Scalar>::Identity();
+  // packed form, laid out from the half list on demand (m_packed_build: the build it holds)
+  long m_packed_build = -1;
+  std::vector<std::uint8_t> m_codes;  // image code of each half-list entry
+  detail::image_codes<Dim> m_images;
+  detail::packed_pairs<Dim> m_packed;
 };
 
 }  // namespace jampack

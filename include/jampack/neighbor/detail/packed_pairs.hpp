@@ -1,0 +1,349 @@
+#pragma once
+/// \file
+/// The Verlet list in the layout of the packed pair kernel (scene.hpp): sliced ELLPACK rows of
+/// W lanes over an internal, padded copy of the positions, with ghost images for the pairs
+/// that cross the periodic boundary.
+///
+/// Layout. Every pair of the half list is given to one of its two particles, the one with fewer
+/// pairs so far (a greedy balance: row lengths stay near half the coordination number, instead of
+/// the 0..2z spread of "j > i"). Rows are taken in the order of the cell grid of the build, so
+/// that neighbours in space are neighbours in memory whatever the caller's particle order, then
+/// sorted by length within windows of 8 W rows (SELL-C-sigma, Kreutzer et al., SIAM J. Sci.
+/// Comput. 36, C401, 2014), and cut into slices of W consecutive rows. A slice stores its
+/// columns lane by lane: column c holds entry c of each of its W rows, padded with a dummy slot
+/// up to the longest row of the slice. For 3D BD packings this pads the 4.4 pairs per particle
+/// of a relaxed packing (skin 0.1) to about 4.6 slots.
+///
+/// Rows. Slot s of the internal position table is a row of four doubles (x, y, z, w): real
+/// particles first (`rows()` of them, a multiple of W, the last few empty), then ghosts, then
+/// 8 W dummies that pad the columns. `w` is an integer bit pattern (core/simd.hpp): the size
+/// class of the particle in the low byte and, in the high 32 bits, the offset of its force in
+/// the caller's Dim x N force matrix, so the kernel adds forces on a ghost straight to the
+/// particle it images and there is no internal force table to clear and copy back. Empty rows
+/// sit at -1e300 and the dummies at +1e300, so that no padding slot is ever within range of
+/// anything (the squared distance overflows to infinity; the kernel masks out-of-range lanes
+/// before it multiplies by a separation); they add exact zeros to the forces of particles
+/// 0..8W-1, each dummy to its own, so that the zeros do not queue on one row.
+///
+/// Ghosts. A pair whose minimum image at the build was x_i - x_j - A_0 n (A_0 the box's affine
+/// matrix with the unreduced tilt, n integer) refers to a ghost of j at x_j + A n, A the current
+/// affine matrix: the separation is then F d_0 + (u_i - u_j) with F = A A_0^-1, which is what the
+/// Verlet rebuild rule assumes, so a listed pair within range always gets its unique nearest
+/// image, across any shear, tilt flip or rescaling, with no rounding to the nearest image in the
+/// loop. A n is evaluated in the current reduced cell (n' = M n, M = round(h^-1 A), h the reduced
+/// cell matrix), so that a strain of 7.3 costs no digits in the shift. A rewrap of a particle by
+/// the caller moves it by a lattice vector, which the displacement check sees as a large move
+/// and answers with a rebuild.
+///
+/// Without ghosts (the one-lane scalar backend) entries refer to real slots and the kernel takes
+/// the box's own minimum image of every separation, exactly as the generic loop does.
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <new>
+#include <unordered_map>
+#include <vector>
+
+#include "../../core/config.hpp"
+#include "../../core/error.hpp"
+#include "../../core/vector.hpp"
+
+namespace jampack::detail {
+
+/// std::allocator with 64-byte alignment (one cache line; full AVX-512 registers).
+template <class T>
+struct cache_aligned_allocator {
+  using value_type = T;
+  cache_aligned_allocator() = default;
+  template <class U>
+  cache_aligned_allocator(const cache_aligned_allocator<U>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{64})); }
+  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t{64}); }
+  template <class U>
+  bool operator==(const cache_aligned_allocator<U>&) const noexcept {
+    return true;
+  }
+};
+
+/// Lattice images met by a build, as integer vectors in the basis of the unreduced affine
+/// matrix; code 0 is the zero image. At most 255 codes fit a byte; a build that meets more
+/// (positions spread over many periods) is not packed, and the scene takes the generic loop.
+template <int Dim>
+class image_codes {
+ public:
+  using image = std::array<long long, Dim>;
+  image_codes() { clear(); }
+  void clear() {
+    m_images.assign(1, image{});
+    m_overflow = false;
+  }
+  /// Code of n, added if new; 0 on overflow (and overflowed() turns true).
+  std::uint8_t code(const image& n) {
+    for (std::size_t c = 0; c < m_images.size(); ++c)
+      if (m_images[c] == n) return static_cast<std::uint8_t>(c);
+    if (m_images.size() == 255) {
+      m_overflow = true;
+      return 0;
+    }
+    m_images.push_back(n);
+    return static_cast<std::uint8_t>(m_images.size() - 1);
+  }
+  std::uint8_t negated(std::uint8_t c) {
+    image n = m_images[c];
+    for (auto& v : n) v = -v;
+    return code(n);
+  }
+  bool overflowed() const noexcept { return m_overflow; }
+  const std::vector<image>& images() const noexcept { return m_images; }
+
+ private:
+  std::vector<image> m_images;
+  bool m_overflow = false;
+};
+
+template <int Dim>
+class packed_pairs {
+ public:
+  static constexpr double far_away = 1e300;
+
+  int width() const noexcept { return m_width; }
+  bool ghosts() const noexcept { return m_ghosts; }
+  index_type rows() const noexcept { return m_rows; }
+  index_type ghost_count() const noexcept { return static_cast<index_type>(m_ghost_particle.size()); }
+  index_type slices() const noexcept { return m_rows / (m_width > 0 ? m_width : 1); }
+  index_type dummies() const noexcept { return 8 * m_width; }
+  const index_type* slice_begin() const noexcept { return m_slice_begin.data(); }
+  /// Offsets (in doubles, 4 per row) of the partner rows, W per column.
+  const std::int32_t* columns() const noexcept { return m_columns.data(); }
+  /// Slots in all columns, padding included (a statistic: slots per particle).
+  std::size_t slot_count() const noexcept {
+    return m_columns.size() - static_cast<std::size_t>(prefetch_distance * m_width);
+  }
+  const double* position_rows() const noexcept { return m_x.data(); }
+  /// Particle of a real slot (-1 for the empty rows of the last slice).
+  index_type particle(index_type slot) const noexcept { return m_particle[static_cast<std::size_t>(slot)]; }
+
+  /// Packs the half list `begin`/`neighbors` (row i: partners j > i, `codes` their images) of
+  /// n particles, rows taken in `order`.
+  void build(int width, bool ghosts, index_type n, const std::vector<index_type>& order,
+             const std::vector<index_type>& begin, const std::vector<index_type>& neighbors,
+             const std::vector<std::uint8_t>& codes, image_codes<Dim>& images) {
+    m_width = width;
+    m_ghosts = ghosts;
+    const auto un = static_cast<std::size_t>(n);
+    // 1. orientation: each pair goes to the endpoint with the shorter row so far
+    m_load.assign(un, 0);
+    m_owner_is_i.resize(neighbors.size());
+    for (index_type i : order)
+      for (index_type k = begin[static_cast<std::size_t>(i)]; k < begin[static_cast<std::size_t>(i) + 1]; ++k) {
+        const index_type j = neighbors[static_cast<std::size_t>(k)];
+        const bool to_i = m_load[static_cast<std::size_t>(i)] <= m_load[static_cast<std::size_t>(j)];
+        m_owner_is_i[static_cast<std::size_t>(k)] = to_i;
+        ++m_load[static_cast<std::size_t>(to_i ? i : j)];
+      }
+    // 2. rows in grid order, sorted by length (longest first) within windows of 8 W
+    m_rows = static_cast<index_type>((n + width - 1) / width * width);
+    m_particle.assign(static_cast<std::size_t>(m_rows), -1);
+    std::copy(order.begin(), order.end(), m_particle.begin());
+    const index_type window = 8 * width;
+    if (width > 1)
+      for (index_type w0 = 0; w0 < n; w0 += window)
+        std::stable_sort(m_particle.begin() + w0, m_particle.begin() + std::min(n, w0 + window),
+                         [&](index_type a, index_type b) {
+                           return m_load[static_cast<std::size_t>(a)] > m_load[static_cast<std::size_t>(b)];
+                         });
+    m_slot.resize(un);
+    for (index_type s = 0; s < n; ++s) m_slot[static_cast<std::size_t>(m_particle[static_cast<std::size_t>(s)])] = s;
+    // 3. entries of each row (partner particle and image), grouped by row
+    m_entry_begin.assign(un + 1, 0);
+    for (std::size_t p = 0; p < un; ++p) m_entry_begin[p + 1] = m_entry_begin[p] + m_load[p];
+    m_entry_partner.resize(neighbors.size());
+    m_entry_code.resize(neighbors.size());
+    m_fill.assign(m_entry_begin.begin(), m_entry_begin.end() - 1);
+    for (index_type i = 0; i < n; ++i)
+      for (index_type k = begin[static_cast<std::size_t>(i)]; k < begin[static_cast<std::size_t>(i) + 1]; ++k) {
+        const index_type j = neighbors[static_cast<std::size_t>(k)];
+        const std::uint8_t c = codes.empty() ? std::uint8_t(0) : codes[static_cast<std::size_t>(k)];
+        if (m_owner_is_i[static_cast<std::size_t>(k)]) {
+          const auto e = static_cast<std::size_t>(m_fill[static_cast<std::size_t>(i)]++);
+          m_entry_partner[e] = j;
+          m_entry_code[e] = c;
+        } else {
+          // the row of j sees i at the opposite image: x_j - x_i + A n = x_j - (x_i + A (-n))
+          const auto e = static_cast<std::size_t>(m_fill[static_cast<std::size_t>(j)]++);
+          m_entry_partner[e] = i;
+          m_entry_code[e] = c == 0 ? std::uint8_t(0) : images.negated(c);
+        }
+      }
+    // 4. ghosts: one per (particle, nonzero image) met
+    m_ghost_particle.clear();
+    m_ghost_code.clear();
+    m_ghost_index.clear();
+    m_entry_slot.resize(neighbors.size());
+    for (std::size_t e = 0; e < m_entry_partner.size(); ++e) {
+      const index_type q = m_entry_partner[e];
+      if (!ghosts || m_entry_code[e] == 0) {
+        m_entry_slot[e] = m_slot[static_cast<std::size_t>(q)];
+        continue;
+      }
+      const std::uint64_t key = (static_cast<std::uint64_t>(q) << 8) | m_entry_code[e];
+      const auto [it, fresh] = m_ghost_index.try_emplace(key, static_cast<index_type>(m_ghost_particle.size()));
+      if (fresh) {
+        m_ghost_particle.push_back(q);
+        m_ghost_code.push_back(m_entry_code[e]);
+      }
+      m_entry_slot[e] = m_rows + it->second;
+    }
+    const auto dummy = static_cast<std::int32_t>(m_rows + ghost_count());  // first of 8 W dummies
+    // 5. slices
+    const index_type n_slices = m_rows / width;
+    m_slice_begin.assign(static_cast<std::size_t>(n_slices) + 1, 0);
+    m_columns.clear();
+    for (index_type sl = 0; sl < n_slices; ++sl) {
+      index_type longest = 0;
+      for (int l = 0; l < width; ++l) {
+        const index_type p = m_particle[static_cast<std::size_t>(sl * width + l)];
+        if (p >= 0) longest = std::max(longest, m_load[static_cast<std::size_t>(p)]);
+      }
+      for (index_type c = 0; c < longest; ++c)
+        for (int l = 0; l < width; ++l) {
+          const index_type p = m_particle[static_cast<std::size_t>(sl * width + l)];
+          const bool real = p >= 0 && c < m_load[static_cast<std::size_t>(p)];
+          const std::int32_t pad = dummy + static_cast<std::int32_t>((sl % 8) * width + l);
+          m_columns.push_back(4 * (real ? m_entry_slot[static_cast<std::size_t>(m_entry_begin[static_cast<std::size_t>(p)] + c)]
+                                        : pad));
+        }
+      m_slice_begin[static_cast<std::size_t>(sl) + 1] = m_slice_begin[static_cast<std::size_t>(sl)] + longest;
+    }
+    // a few columns of dummies past the end, so that the kernel may prefetch ahead unchecked
+    for (int k = 0; k < prefetch_distance * width; ++k) m_columns.push_back(4 * dummy);
+    const auto total_rows = static_cast<std::size_t>(dummy) + static_cast<std::size_t>(dummies());
+    if (total_rows > static_cast<std::size_t>(INT32_MAX / 4) || static_cast<std::size_t>(Dim) * un > UINT32_MAX)
+      detail::throw_invalid("packed list of ", total_rows, " rows overflows its 32-bit offsets");
+    m_x.resize(4 * total_rows);
+    m_n = n;
+  }
+
+  /// Columns the kernel prefetches ahead (their rows are far apart in memory at large N).
+  static constexpr int prefetch_distance = 16;
+
+  /// Writes what stays fixed until the next build: the w column of every row (`tag(i)`, the
+  /// size class of particle i, and the force offset) and the positions of the padding rows.
+  template <class Tag>
+  void write_tags(Tag&& tag) {
+    double* xr = m_x.data();
+    auto w_of = [&](index_type p) {
+      return std::bit_cast<double>((static_cast<std::uint64_t>(Dim * static_cast<std::uint64_t>(p)) << 32) |
+                                   static_cast<std::uint64_t>(tag(p)));
+    };
+    for (index_type s = 0; s < m_n; ++s) xr[4 * s + 3] = w_of(m_particle[static_cast<std::size_t>(s)]);
+    for (index_type s = m_n; s < m_rows; ++s) {
+      double* row = xr + 4 * s;
+      row[0] = row[1] = -far_away;
+      row[2] = Dim == 3 ? -far_away : 0.0;
+      row[3] = w_of((s - m_n) % m_n);
+    }
+    for (std::size_t g = 0; g < m_ghost_particle.size(); ++g)
+      xr[4 * (m_rows + static_cast<index_type>(g)) + 3] = w_of(m_ghost_particle[g]);
+    for (index_type k = 0; k < dummies(); ++k) {
+      double* row = xr + 4 * (m_rows + ghost_count() + k);
+      row[0] = row[1] = far_away;
+      row[2] = Dim == 3 ? far_away : 0.0;
+      row[3] = w_of(k % m_n);
+    }
+  }
+
+  /// Fills the position rows from x and the ghosts from the current box (write_tags first).
+  /// With x0 given, also returns max_i |x_i - F x0_i|^2 (F = `deformation`, the identity when
+  /// `same_box`): the Verlet rebuild test, done in the same pass over x.
+  template <class Box>
+  double load(const positions_t<Dim, double>& x, const Box& box, const std::vector<std::array<long long, Dim>>& images,
+              const positions_t<Dim, double>* x0, const matrix_t<Dim, double>& deformation, bool same_box) {
+    double* xr = m_x.data();
+    const double* px = x.data();
+    const index_type* particle = m_particle.data();
+    double delta2 = 0;
+    if (!x0) {
+      for (index_type s = 0; s < m_n; ++s) {
+        const double* xp = px + Dim * static_cast<std::ptrdiff_t>(particle[s]);
+        for (int a = 0; a < Dim; ++a) xr[4 * s + a] = xp[a];
+      }
+    } else if (same_box) {
+      const double* p0 = x0->data();
+      for (index_type s = 0; s < m_n; ++s) {
+        const std::ptrdiff_t o = Dim * static_cast<std::ptrdiff_t>(particle[s]);
+        double u2 = 0;
+        for (int a = 0; a < Dim; ++a) {
+          const double v = px[o + a];
+          xr[4 * s + a] = v;
+          const double u = v - p0[o + a];
+          u2 += u * u;
+        }
+        delta2 = u2 > delta2 ? u2 : delta2;
+      }
+    } else {
+      const double* p0 = x0->data();
+      for (index_type s = 0; s < m_n; ++s) {
+        const std::ptrdiff_t o = Dim * static_cast<std::ptrdiff_t>(particle[s]);
+        double u2 = 0;
+        for (int a = 0; a < Dim; ++a) {
+          const double v = px[o + a];
+          xr[4 * s + a] = v;
+          double u = v;
+          for (int c = 0; c < Dim; ++c) u -= deformation(a, c) * p0[o + c];
+          u2 += u * u;
+        }
+        delta2 = u2 > delta2 ? u2 : delta2;
+      }
+    }
+    if (!m_ghost_particle.empty()) {
+      // shifts of the images met, in the current reduced cell (see the file comment)
+      matrix_t<Dim, double> h;
+      for (int k = 0; k < Dim; ++k) h.col(k) = box.cartesian(vector_t<Dim, double>::Unit(k));
+      const matrix_t<Dim, double> m = (h.inverse() * box.affine_matrix()).array().round().matrix();
+      m_shift.resize(images.size());
+      for (std::size_t c = 0; c < images.size(); ++c) {
+        vector_t<Dim, double> n;
+        for (int k = 0; k < Dim; ++k) n[k] = static_cast<double>(images[c][static_cast<std::size_t>(k)]);
+        m_shift[c] = box.cartesian((m * n).eval());
+      }
+      for (std::size_t g = 0; g < m_ghost_particle.size(); ++g) {
+        const index_type p = m_ghost_particle[g];
+        double* row = xr + 4 * (m_rows + static_cast<index_type>(g));
+        const double* xp = px + Dim * static_cast<std::ptrdiff_t>(p);
+        const vector_t<Dim, double>& s = m_shift[m_ghost_code[g]];
+        row[0] = xp[0] + s[0];
+        row[1] = xp[1] + s[1];
+        if constexpr (Dim == 3) row[2] = xp[2] + s[2];
+      }
+    }
+    return delta2;
+  }
+
+ private:
+  int m_width = 0;
+  bool m_ghosts = false;
+  index_type m_rows = 0;
+  std::vector<index_type> m_particle;         // slot -> particle
+  std::vector<index_type> m_slot;             // particle -> slot
+  std::vector<index_type> m_ghost_particle;   // ghost -> particle
+  std::vector<std::uint8_t> m_ghost_code;     // ghost -> image code
+  std::vector<index_type> m_slice_begin;      // slice -> first column
+  std::vector<std::int32_t> m_columns;        // width slots per column
+  index_type m_n = 0;
+  std::vector<double, cache_aligned_allocator<double>> m_x;
+  std::vector<vector_t<Dim, double>> m_shift;
+  // build scratch, kept to avoid reallocations
+  std::vector<index_type> m_load, m_entry_begin, m_fill, m_entry_partner, m_entry_slot;
+  std::vector<std::uint8_t> m_entry_code;
+  std::vector<bool> m_owner_is_i;
+  std::unordered_map<std::uint64_t, index_type> m_ghost_index;
+};
+
+}  // namespace jampack::detail
