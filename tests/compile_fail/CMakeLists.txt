@@ -9,3 +9,5 @@ endfunction()
 
 jampack_compile_fail(compile_fail_scene_mixed_scalars scene_mixed_scalars.cpp
                      "the potential's scalar must be the box's scalar")
+jampack_compile_fail(compile_fail_aqs_periodic_box aqs_periodic_box.cpp
+                     "AQS needs a boundary that can shear")

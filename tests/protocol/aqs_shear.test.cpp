@@ -1,0 +1,258 @@
+// Athermal quasistatic shear at constant volume, in double and long double, on relaxed 3D BD
+// packings at phi = 0.70 (CG, max force 1e-14 / 1e-17):
+// - small strains (10 steps of 1e-6) follow the elastic branch: sigma_xz(gamma) is a line
+//   (fit residual below 1e-4 of its rise) with slope G > 0; G agrees with a central difference
+//   of sigma_xz at gamma = 0, and with the curvature of the relaxed energy U(gamma) / V, which
+//   goes through the energy alone, not the virial; the energy's slope is V sigma_xz;
+// - shearing back to gamma = 0 returns every non-rattler within 1e-9 and the energy;
+// - a cycle of amplitude 1e-4 is reversible (absorbing_cycle == 1), and a packing at the
+//   absorbing state of a larger cycle (0.02) comes back to itself after one more cycle;
+// - gamma_stress and gamma_isostatic are the first strains where the observed sigma_xz exceeds
+//   the threshold and where Z_NR >= 2d; NaN when never (an unjammed packing);
+// - the strain lands exactly on gamma_0 + k dgamma (not on an accumulated sum);
+// - bad strain parameters throw invalid_input naming the value.
+
+#include <doctest/doctest.h>
+
+#include "support/packings.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+using namespace jt;
+
+namespace {
+
+/// A 3D BD packing at phi = 0.70 relaxed by CG to the precision's tolerance.
+template <class S>
+packing<S> relaxed_packing(index_type n, std::uint64_t seed) {
+  auto p = random_bd_packing<S>(n, S(0.70), seed);
+  conjugate_gradient cg;
+  REQUIRE(relax(p.scene, p.x, cg, max_force_below{force_tolerance<S>()}).relaxation.converged());
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("small strains of a jammed packing follow the elastic branch, and shearing back returns the start", S,
+                   double, long double) {
+  using std::abs;
+  const double tol = force_tolerance<S>();
+  const max_force_below conv{tol};
+  conjugate_gradient cg;
+  auto p = relaxed_packing<S>(128, 5);
+  const positions_t<3, S> x0 = p.x;
+  const auto start = measure(p.scene, p.x);
+  const S v = p.scene.box().volume();
+  REQUIRE(start.contacts.z_nr > 6);  // jammed, hyperstatic
+
+  std::vector<S> gamma{0}, sigma{start.shear_stress}, energy{start.energy};
+  aqs_parameters ap;
+  ap.dgamma = 1e-6;
+  ap.gamma_max = 1e-5;
+  const auto out = aqs_shear(p.scene, p.x, cg, conv, ap, constant_volume{}, [&](const auto& rec, auto&, auto&) {
+    gamma.push_back(rec.gamma);
+    sigma.push_back(rec.observed.shear_stress);
+    energy.push_back(rec.observed.energy);
+    // no rearrangement on the elastic branch: the contact network stays as it was
+    CHECK(rec.observed.contacts.contacts == start.contacts.contacts);
+  });
+  REQUIRE(out.status == minimize_status::converged);
+  REQUIRE(out.steps == 10);
+  CHECK(out.max_force <= S(tol));
+
+  const auto line = fit_line(gamma, sigma);
+  const S g_fit = line.slope;
+  CAPTURE(g_fit);
+  CHECK(g_fit > 0);
+  CHECK(line.max_residual < S(1e-4) * g_fit * S(1e-5));
+  CHECK(relative(line.intercept, start.shear_stress) < S(1e-6));
+
+  // central difference of sigma_xz at gamma = 0, from the start, either way
+  const S h = S(2e-6);
+  auto sigma_at = [&](S g) {
+    auto q = p;
+    q.x = x0;
+    q.scene.box().set_strain(0);
+    return aqs_step(q.scene, q.x, cg, conv, g).observed.shear_stress;
+  };
+  const S g_fd = (sigma_at(h) - sigma_at(-h)) / (2 * h);
+  CHECK(relative(g_fd, g_fit) < S(1e-4));
+
+  // the energy route: U(gamma) = U0 + V sigma_0 gamma + V G gamma^2 / 2 along the relaxed path
+  const S dg = S(5e-6);
+  const S g_energy = (energy[10] - 2 * energy[5] + energy[0]) / (v * dg * dg);
+  CHECK(relative(g_energy, g_fit) < S(1e-4));
+  CHECK(relative((energy[10] - energy[0]) / (v * S(1e-5)), sigma[5]) < S(1e-6));
+
+  // back down to gamma = 0 along the same steps
+  for (int k = 9; k >= 0; --k) REQUIRE(aqs_step(p.scene, p.x, cg, conv, S(k) * S(1e-6)).relaxation.converged());
+  CHECK(p.scene.box().strain() == 0);
+  const auto back = measure(p.scene, p.x);
+  CHECK(max_displacement(p.scene.box(), p.x, x0, start.contacts.is_rattler) < S(1e-9));
+  CHECK(relative(back.energy, start.energy) < S(1e-12));
+  CHECK(abs(back.shear_stress - start.shear_stress) < S(1e-6) * g_fit * S(1e-5));
+}
+
+TEST_CASE_TEMPLATE("a cyclic shear of amplitude 1e-4 is reversible: the first cycle is absorbing", S, double,
+                   long double) {
+  conjugate_gradient cg;
+  auto p = relaxed_packing<S>(64, 5);
+  const positions_t<3, S> x0 = p.x;
+  const auto rattlers = contact_numbers(p.scene, p.x).is_rattler;
+  cyclic_parameters cp;
+  cp.dgamma = 1e-5;
+  cp.amplitude = 1e-4;
+  cp.cycles = 1;
+  long steps = 0;
+  S peak = 0, trough = 0;
+  const auto out = cyclic_shear(p.scene, p.x, cg, max_force_below{force_tolerance<S>()}, cp, constant_volume{},
+                                [&](const auto& rec, auto&, auto&) {
+                                  ++steps;
+                                  peak = std::max(peak, rec.gamma);
+                                  trough = std::min(trough, rec.gamma);
+                                });
+  CHECK(out.status == minimize_status::converged);
+  CHECK(out.cycles == 1);
+  CHECK(out.absorbing_cycle == 1);
+  CHECK(out.last_cycle_displacement < S(1e-8));
+  CHECK(steps == 40);  // 0 -> A -> 0 -> -A -> 0 in steps of A / 10
+  CHECK(peak == S(10) * S(1e-5));
+  CHECK(trough == -S(10) * S(1e-5));
+  CHECK(p.scene.box().strain() == 0);
+  CHECK(max_displacement(p.scene.box(), p.x, x0) < S(1e-8));
+  CHECK(max_displacement(p.scene.box(), p.x, x0, rattlers) <= out.last_cycle_displacement);
+}
+
+TEST_CASE_TEMPLATE("a packing at the absorbing state of a cyclic shear returns to itself after one more cycle", S, double,
+                   long double) {
+  conjugate_gradient cg;
+  const max_force_below conv{force_tolerance<S>()};
+  auto p = relaxed_packing<S>(64, 4);
+  cyclic_parameters cp;
+  cp.dgamma = 2e-3;
+  cp.amplitude = 0.02;
+  cp.cycles = 8;
+  cp.stop_when_absorbed = true;
+  const positions_t<3, S> x_start = p.x;
+  const auto anneal = cyclic_shear(p.scene, p.x, cg, conv, cp);
+  REQUIRE(anneal.status == minimize_status::converged);
+  REQUIRE(anneal.absorbing_cycle > 0);
+  CHECK(anneal.cycles == anneal.absorbing_cycle);  // stop_when_absorbed
+  // the amplitude is large enough to rearrange the packing on the way to the absorbing state
+  CHECK(max_displacement(p.scene.box(), p.x, x_start) > S(1e-3));
+
+  const positions_t<3, S> x_abs = p.x;
+  const S u_abs = p.scene.energy(p.x);
+  S farthest = 0;  // how far the configuration goes during the cycle (non-affine part included)
+  cp.cycles = 1;
+  const auto again = cyclic_shear(p.scene, p.x, cg, conv, cp, constant_volume{}, [&](const auto&, auto& sc, auto& x) {
+    farthest = std::max(farthest, max_displacement(sc.box(), x, x_abs));
+  });
+  CHECK(again.status == minimize_status::converged);
+  CHECK(again.absorbing_cycle == 1);
+  CHECK(max_displacement(p.scene.box(), p.x, x_abs) < S(1e-8));
+  CHECK(relative(p.scene.energy(p.x), u_abs) < S(1e-10));
+  CHECK(farthest > S(1e-2));  // it did move: the return is not a packing standing still
+}
+
+TEST_CASE_TEMPLATE("gamma_stress and gamma_isostatic are the first strains past the stress threshold and Z_NR = 2d", S,
+                   double, long double) {
+  conjugate_gradient cg;
+  const max_force_below conv{force_tolerance<S>()};
+  auto jammed = relaxed_packing<S>(64, 3);
+  aqs_parameters ap;
+  ap.dgamma = 1e-3;
+  ap.gamma_max = 0.008;
+  // run once to see the path, then set the threshold to the median stress: the first crossing
+  // is a known step, and a rerun of the same path (deterministic) must report it
+  std::vector<S> gammas, sigmas;
+  std::vector<double> z_nr;
+  {
+    auto q = jammed;
+    aqs_shear(q.scene, q.x, cg, conv, ap, constant_volume{}, [&](const auto& rec, auto&, auto&) {
+      gammas.push_back(rec.gamma);
+      sigmas.push_back(rec.observed.shear_stress);
+      z_nr.push_back(rec.observed.contacts.z_nr);
+    });
+  }
+  REQUIRE(gammas.size() == 8);
+  std::vector<S> sorted = sigmas;
+  std::sort(sorted.begin(), sorted.end());
+  ap.stress_threshold = double((sorted[3] + sorted[4]) / 2);
+  S expect_stress = std::numeric_limits<S>::quiet_NaN(), expect_iso = std::numeric_limits<S>::quiet_NaN();
+  for (std::size_t k = 0; k < gammas.size(); ++k) {
+    using std::isnan;
+    if (isnan(expect_stress) && sigmas[k] > S(ap.stress_threshold)) expect_stress = gammas[k];
+    if (isnan(expect_iso) && z_nr[k] >= 6) expect_iso = gammas[k];
+  }
+  auto q = jammed;
+  const auto out = aqs_shear(q.scene, q.x, cg, conv, ap);
+  CHECK(out.gamma_stress == expect_stress);
+  CHECK(out.gamma_isostatic == expect_iso);
+  CHECK(out.steps == 8);
+  CHECK(out.last.gamma == gammas.back());
+
+  // an unjammed packing carries no stress and no contacts: neither strain is ever reached
+  auto loose = random_bd_packing<S>(64, S(0.50), 3);
+  REQUIRE(relax(loose.scene, loose.x, cg, conv).observed.energy == 0);
+  ap.gamma_max = 0.005;
+  ap.stress_threshold = 1e-11;
+  const auto none = aqs_shear(loose.scene, loose.x, cg, conv, ap);
+  CHECK(none.status == minimize_status::converged);
+  using std::isnan;
+  CHECK(isnan(none.gamma_stress));
+  CHECK(isnan(none.gamma_isostatic));
+  CHECK(none.last.observed.shear_stress == 0);
+}
+
+TEST_CASE_TEMPLATE("aqs_shear lands exactly on gamma_0 + k dgamma at every step", S, double, long double) {
+  conjugate_gradient cg;
+  auto p = relaxed_packing<S>(64, 2);
+  const S gamma0 = S(0.3);
+  affine_shear(p.scene.box(), p.x, gamma0);
+  aqs_parameters ap;
+  ap.dgamma = 1e-3;
+  ap.gamma_max = 0.01;
+  if constexpr (std::is_same_v<S, double>) {
+    // the premise: ten additions of 1e-3 miss 10 * 1e-3 in double, so an accumulating loop fails
+    S sum = 0;
+    for (int k = 0; k < 10; ++k) sum += S(1e-3);
+    REQUIRE(sum != S(10) * S(1e-3));
+  }
+  long k = 0;
+  const auto out = aqs_shear(p.scene, p.x, cg, max_force_below{force_tolerance<S>()}, ap, constant_volume{},
+                             [&](const auto& rec, auto& sc, auto&) {
+                               ++k;
+                               CHECK(rec.step == k);
+                               CHECK(rec.gamma == gamma0 + S(k) * S(1e-3));
+                               CHECK(sc.box().strain() == rec.gamma);
+                             });
+  CHECK(out.steps == 10);
+  CHECK(p.scene.box().strain() == gamma0 + S(10) * S(1e-3));
+  CHECK(out.last.gamma == gamma0 + S(10) * S(1e-3));
+}
+
+TEST_CASE("AQS rejects a strain step or range that is not finite and positive, naming the value") {
+  conjugate_gradient cg;
+  auto p = random_bd_packing<double>(64, 0.7, 2);
+  const max_force_below conv{};
+  aqs_parameters ap;
+  ap.dgamma = -1e-3;
+  CHECK_THROWS_WITH_AS(aqs_shear(p.scene, p.x, cg, conv, ap), doctest::Contains("dgamma is -0.001"), invalid_input);
+  ap.dgamma = 0;
+  CHECK_THROWS_WITH_AS(aqs_shear(p.scene, p.x, cg, conv, ap), doctest::Contains("dgamma is 0"), invalid_input);
+  ap.dgamma = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_AS(aqs_shear(p.scene, p.x, cg, conv, ap), invalid_input);
+  ap.dgamma = 1e-3;
+  ap.gamma_max = -0.1;
+  CHECK_THROWS_WITH_AS(aqs_shear(p.scene, p.x, cg, conv, ap), doctest::Contains("-0.1"), invalid_input);
+  cyclic_parameters cp;
+  cp.cycles = -1;
+  CHECK_THROWS_WITH_AS(cyclic_shear(p.scene, p.x, cg, conv, cp), doctest::Contains("cycle count is -1"), invalid_input);
+  cp.cycles = 1;
+  cp.dgamma = 0;
+  CHECK_THROWS_AS(cyclic_shear(p.scene, p.x, cg, conv, cp), invalid_input);
+  CHECK(p.scene.box().strain() == 0);  // nothing was sheared before the checks
+}
