@@ -1,0 +1,88 @@
+# Small successful runs of jampack-shear (uniform and cyclic) and jampack-jam: exit 0, the
+# summary keys scripts read, values that agree with each other and with the CSV, one CSV row a
+# step (plus the relaxed start, step 0), and a final configuration jampack-measure can read.
+. "$(dirname "$0")/lib.sh"
+SH="$BIN/jampack-shear"
+JAM="$BIN/jampack-jam"
+
+# presence of every key a script reads: key_present <file> <key>...
+keys_present() {
+  local file=$1
+  shift
+  for key in "$@"; do
+    [ -n "$(value_of "$key" "$file")" ] && echo "ok: $key present" || { echo "FAIL: no $key in $file"; failures=$((failures + 1)); }
+  done
+}
+
+# ---- uniform shear: 5 steps of 1e-3 at phi = 0.7
+"$SH" --N 64 --phi 0.7 --dgamma 1e-3 --gamma-max 0.005 --csv s.csv --output s.data > s.txt
+check "jampack-shear exit" $? "v == 0"
+keys_present s.txt gamma phi pressure sigma_xz mu Z_NR steps force_evals max_force wall_s status
+check "gamma" "$(value_of gamma s.txt)" "v > 0.004999999999 && v < 0.005000000001"
+check "phi" "$(value_of phi s.txt)" "v > 0.6999999999 && v < 0.7000000001"
+check "pressure" "$(value_of pressure s.txt)" "v > 0"
+check "Z_NR" "$(value_of Z_NR s.txt)" "v >= 6"
+check "steps" "$(value_of steps s.txt)" "v == 5"
+check "force_evals" "$(value_of force_evals s.txt)" "v > 5"
+check "max_force" "$(value_of max_force s.txt)" "v > 0 && v <= 1e-14"
+check "wall_s" "$(value_of wall_s s.txt)" "v >= 0"
+check "status" "$(value_of status s.txt | sed 's/^converged$/1/')" "v == 1"
+# mu is sigma_xz / P
+check "mu - sigma_xz / P" "$(awk '/^mu:/ {m = $2} /^sigma_xz:/ {s = $2} /^pressure:/ {p = $2} END {print m - s / p}' s.txt)" \
+  "v < 1e-12 && v > -1e-12"
+# the CSV: a header, step 0 (the relaxed start) and one row a step, all converged, every row as
+# wide as the header, the strain going up by dgamma, the last row the summary's state
+check "CSV rows" "$(($(wc -l < s.csv) - 1))" "v == 6"
+check "CSV widths" "$(awk -F, 'NR == 1 {n = NF} NF != n {bad++} END {print bad + 0}' s.csv)" "v == 0"
+check "CSV steps 0..5" "$(awk -F, 'NR > 1 && $1 != NR - 2 {bad++} END {print bad + 0}' s.csv)" "v == 0"
+check "CSV strains k dgamma" "$(awk -F, 'NR > 1 {d = $2 - 0.001 * $1; if (d > 1e-15 || d < -1e-15) bad++} END {print bad + 0}' s.csv)" "v == 0"
+check "CSV status" "$(awk -F, 'NR > 1 && $NF != "converged" {bad++} END {print bad + 0}' s.csv)" "v == 0"
+col() { awk -F, -v name="$1" 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == name) c = i} END {print c}' s.csv; }
+check "CSV last shear_stress = sigma_xz" \
+  "$(awk -F, -v c="$(col shear_stress)" -v s="$(value_of sigma_xz s.txt)" 'END {print ($c - s) / s}' s.csv)" \
+  "v < 1e-12 && v > -1e-12"
+# the final configuration reads back at the same packing fraction and shear stress
+"$BIN/jampack-measure" --input s.data > sm.txt
+check "jampack-measure exit" $? "v == 0"
+check "measured phi" "$(value_of phi sm.txt)" "v > 0.6999999999 && v < 0.7000000001"
+check "measured sigma_xz / summary" "$(awk -v a="$(value_of sigma_xz sm.txt)" -v b="$(value_of sigma_xz s.txt)" 'BEGIN {print a / b - 1}')" \
+  "v < 1e-6 && v > -1e-6"
+
+# ---- cyclic shear of small amplitude: reversible, absorbed after the first cycle (a fresh
+# quench is fragile: at 2e-4 this packing already rearranges as a whole)
+"$SH" --N 64 --phi 0.7 --dgamma 2.5e-5 --cyclic-amplitude 1e-4 --cycles 3 --csv c.csv > c.txt
+check "cyclic exit" $? "v == 0"
+keys_present c.txt cycles absorbing_cycle last_cycle_displacement
+check "absorbing_cycle" "$(value_of absorbing_cycle c.txt)" "v == 1"
+check "cycles (stops when absorbed)" "$(value_of cycles c.txt)" "v == 1"
+check "cyclic steps" "$(value_of steps c.txt)" "v == 16"
+check "cyclic CSV rows" "$(($(wc -l < c.csv) - 1))" "v == 17"
+check "cyclic back at gamma 0" "$(value_of gamma c.txt)" "v == 0"
+
+# ---- jamming densities: two 2D samples
+"$JAM" --N 32 --dim 2 --phi 0.8 --samples 2 --threads 2 --dphi-min 1e-5 --final-cycle false > j.txt 2> j.err
+check "jampack-jam exit" $? "v == 0"
+keys_present j.txt phi_J_mean phi_J_sem samples status sample_0_phi_J sample_1_phi_J
+check "samples" "$(value_of samples j.txt)" "v == 2"
+check "status" "$(value_of status j.txt | sed 's/^converged$/1/')" "v == 1"
+check "phi_J_mean (2D BD, N = 32)" "$(value_of phi_J_mean j.txt)" "v > 0.78 && v < 0.88"
+# mean and standard error of two samples: (a + b) / 2 and |a - b| / 2
+a=$(value_of sample_0_phi_J j.txt)
+b=$(value_of sample_1_phi_J j.txt)
+check "phi_J_mean = (a + b) / 2" "$(awk -v a="$a" -v b="$b" -v m="$(value_of phi_J_mean j.txt)" 'BEGIN {print m - (a + b) / 2}')" \
+  "v < 1e-12 && v > -1e-12"
+check "phi_J_sem = |a - b| / 2" "$(awk -v a="$a" -v b="$b" -v s="$(value_of phi_J_sem j.txt)" 'BEGIN {d = (a - b) / 2; if (d < 0) d = -d; print s - d}')" \
+  "v < 1e-12 && v > -1e-12"
+
+# ---- one sample and its equation of state: one CSV row a compression step up to --eos-to
+"$JAM" --N 32 --dim 2 --phi 0.8 --dphi-min 1e-5 --final-cycle false --eos-to 0.9 --eos-step 0.01 --csv eos.csv > e.txt 2> e.err
+check "jampack-jam --eos-to exit" $? "v == 0"
+phij=$(value_of sample_0_phi_J e.txt)
+check "EOS rows = ceil((0.9 - phi_J) / 0.01)" \
+  "$(awk -v p="$phij" -v n="$(($(wc -l < eos.csv) - 1))" 'BEGIN {k = int((0.9 - p) / 0.01); if (k * 0.01 < 0.9 - p - 1e-9) k++; print n - k}')" "v == 0"
+check "EOS last phi" "$(tail -n 1 eos.csv | cut -d, -f2)" "v > 0.8999999999 && v < 0.9000000001"
+# compression steps of 0.01 are large enough to rearrange the packing, so P need not rise at
+# every step; it is positive everywhere above phi_J and well above its first value at the end
+check "EOS pressure > 0" "$(awk -F, 'NR > 1 && $4 <= 0 {bad++} END {print bad + 0}' eos.csv)" "v == 0"
+check "EOS P(0.9) / P(first)" "$(awk -F, 'NR == 2 {p = $4} END {print $4 / p}' eos.csv)" "v > 3"
+finish

@@ -1,0 +1,28 @@
+# jampack-shear and jampack-jam: every bad option gives a non-zero exit, a message naming the
+# value, and no output or CSV file, before any simulation runs.
+. "$(dirname "$0")/lib.sh"
+SH="$BIN/jampack-shear"
+JAM="$BIN/jampack-jam"
+
+expect_fail "--dgamma is -0.001" s.csv "$SH" --N 64 --dgamma -1e-3 --csv s.csv
+expect_fail "--dgamma is 0" s.csv "$SH" --N 64 --dgamma 0 --csv s.csv
+expect_fail "--gamma-max is -0.1" s.csv "$SH" --N 64 --gamma-max -0.1 --csv s.csv
+expect_fail "--minimizer is 'bogus'" s.csv "$SH" --N 64 --minimizer bogus --csv s.csv
+expect_fail "cannot open input file 'missing.data'" s.csv "$SH" --input missing.data --csv s.csv
+expect_fail "--phi is 1.5" s.csv "$SH" --N 64 --phi 1.5 --csv s.csv
+expect_fail "--cyclic-amplitude is 0" s.csv "$SH" --N 64 --cyclic-amplitude 0 --csv s.csv
+expect_fail "--cycles is -1" s.csv "$SH" --N 64 --cyclic-amplitude 0.01 --cycles -1 --csv s.csv
+expect_fail "--ftol is 0" s.csv "$SH" --N 64 --ftol 0 --csv s.csv
+expect_fail "--criterion is 'loose'" s.csv "$SH" --N 64 --criterion loose --csv s.csv
+expect_fail "unrecognised option '--bogus'|unrecognized option '--bogus'" s.csv "$SH" --bogus 1 --csv s.csv
+expect_fail "--dgamma" s.csv "$SH" --N 64 --dgamma abc --csv s.csv
+
+expect_fail "--samples is 0" j.data "$JAM" --N 32 --samples 0 --output j.data
+expect_fail "--samples is -2" j.data "$JAM" --N 32 --samples -2 --output j.data
+expect_fail "--dphi-min is 0" j.data "$JAM" --N 32 --dphi-min 0 --output j.data
+expect_fail "--phi is 1.5" j.data "$JAM" --N 32 --phi 1.5 --output j.data
+expect_fail "--minimizer is 'bogus'" j.data "$JAM" --N 32 --minimizer bogus --output j.data
+expect_fail "cannot open input file 'missing.data'" j.data "$JAM" --input missing.data --output j.data
+expect_fail "--prepare is 'lattice'" j.data "$JAM" --N 32 --prepare lattice --output j.data
+expect_fail "--eos-to is 1.5" eos.csv "$JAM" --N 32 --eos-to 1.5 --csv eos.csv
+finish
