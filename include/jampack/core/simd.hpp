@@ -225,6 +225,13 @@ struct lanes_avx2 {
 #endif
 
 #if !defined(JAMPACK_NO_SIMD) && defined(__AVX512F__) && defined(__AVX512VL__)
+// GCC 12's AVX-512 intrinsics pass _mm512_undefined_pd() as the merge operand of their unmasked
+// forms, which -Wmaybe-uninitialized then reports at every inlined use (a false positive,
+// gone in GCC 13); silenced for these few functions only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 // --------------------------------------------------------------------------------------------
 /// Eight lanes of AVX-512.
 struct lanes_avx512 {
@@ -352,6 +359,9 @@ struct lanes_avx512 {
     update_at<Dim, true>(f, w, x, y, z);
   }
 };
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #endif
 
 #if !defined(JAMPACK_NO_SIMD) && defined(__AVX512F__) && defined(__AVX512VL__)

@@ -3,7 +3,7 @@
 /// Verlet neighbor list with a skin, rebuilt by itself.
 
 #include <Eigen/LU>
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -56,23 +56,49 @@ class verlet_list {
 
   /// `prepare`, then the packed form of the list for a kernel of `Width` lanes (with ghost images
   /// unless `Ghosts` is false), its position rows loaded from x with `tag(i)` the size class of
-  /// particle i. While the list holds, the rebuild test runs inside the row loading, so x is read
-  /// once per evaluation. False when the list cannot be packed (more than 255 distinct lattice
-  /// images, from positions spread over many periods): the caller then loops over
-  /// `for_each_pair`. Double precision only.
+  /// particle i. False when the list cannot be packed (more than 255 distinct lattice images,
+  /// from positions spread over many periods): the caller then loops over `for_each_pair`.
+  /// Double precision only.
+  ///
+  /// The rebuild test runs inside the row loading, so x is read once per evaluation, and while
+  /// the box stays the same it does not read the build positions either: the rows hold the
+  /// positions of the previous load, so the loading measures the largest step since then, and
+  /// the sum of these steps bounds the displacement since the build (triangle inequality). Only
+  /// when that bound exceeds the room left does the exact test run against the build positions,
+  /// and its value restarts the bound. The rebuild decisions are exactly those of `prepare`.
   template <int Width, bool Ghosts, class Box, class Range, class Tag>
   bool prepare_packed(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range, Tag&& tag) {
     static_assert(std::is_same_v<Scalar, double>, "the packed list holds doubles");
+    using std::sqrt;
+    using measure = typename detail::packed_pairs<Dim>::measure;
     const bool packed_now = m_valid && x.cols() == m_x0.cols() && m_packed_build == m_builds &&
                             m_packed.width() == Width && m_packed.ghosts() == Ghosts;
     if (packed_now) {
       const auto b = budget(box, range);
-      const double u2 = m_packed.load(x, box, m_images.images(), &m_x0, b.deformation, b.same_box);
-      if (b.room >= 0 && u2 <= b.room * b.room) return true;
+      const matrix_t<Dim, Scalar> a = box.affine_matrix();
+      if (b.room >= 0) {
+        if (m_bound >= 0 && a == m_bound_box) {
+          m_bound += sqrt(m_packed.load(x, box, m_images.images(), measure::since_load));
+          if (m_bound <= b.room) return true;
+          const double u2 = max_displacement2(x, b);
+          if (u2 <= b.room * b.room) {
+            m_bound = sqrt(u2);
+            return true;
+          }
+        } else {
+          const double u2 = m_packed.load(x, box, m_images.images(), measure::since_build, &m_x0, b.deformation, b.same_box);
+          if (u2 <= b.room * b.room) {
+            m_bound = sqrt(u2);
+            m_bound_box = a;
+            return true;
+          }
+        }
+      }
       build(x, box, range);
     } else {
       prepare(x, box, range);
     }
+    const bool built_now = m_packed_build != m_builds;
     if (m_images.overflowed()) return false;
     if (m_packed_build != m_builds || m_packed.width() != Width || m_packed.ghosts() != Ghosts) {
       m_packed.build(Width, Ghosts, static_cast<index_type>(x.cols()), m_grid.particles(), m_begin, m_neighbors,
@@ -80,7 +106,13 @@ class verlet_list {
       m_packed.write_tags(tag);
       m_packed_build = m_builds;
     }
-    m_packed.load(x, box, m_images.images(), nullptr, matrix_t<Dim, double>::Identity(), true);
+    m_packed.load(x, box, m_images.images());
+    // a list built from x has moved by nothing yet; one taken over from `prepare` gets measured
+    m_bound = -1;
+    if (built_now && x == m_x0) {
+      m_bound = 0;
+      m_bound_box = box.affine_matrix();
+    }
     return true;
   }
   detail::packed_pairs<Dim>& packed() noexcept { return m_packed; }
@@ -119,18 +151,38 @@ class verlet_list {
     displacement_budget b{matrix_t<Dim, Scalar>::Identity(), a == m_a0, m_skin / 2};
     if (!b.same_box) {
       b.deformation = a * m_a0_inv;
-      const Scalar s_min = Eigen::JacobiSVD<matrix_t<Dim, Scalar>>(b.deformation).singularValues().minCoeff();
+      const Scalar s_min = smallest_singular_value(b.deformation);
       const Scalar r = s_min < 1 ? range.max : range.min;
       b.room = ((s_min - 1) * r + s_min * m_skin) / 2;
     }
     return b;
   }
 
+  /// sqrt of the smallest eigenvalue of F^T F: closed form in 2D, Eigen's QR eigensolver in 3D
+  /// (JacobiSVD gives the same, but GCC 12 sees uninitialized reads in its 2x2 path).
+  static Scalar smallest_singular_value(const matrix_t<Dim, Scalar>& f) {
+    using std::sqrt;
+    const matrix_t<Dim, Scalar> g = f.transpose() * f;
+    Scalar lambda;
+    if constexpr (Dim == 2) {
+      const Scalar h = (g(0, 0) + g(1, 1)) / 2, d = (g(0, 0) - g(1, 1)) / 2;
+      lambda = h - sqrt(d * d + g(0, 1) * g(0, 1));
+    } else {
+      const Eigen::SelfAdjointEigenSolver<matrix_t<Dim, Scalar>> es(g, Eigen::EigenvaluesOnly);
+      lambda = es.eigenvalues()(0);
+    }
+    return lambda > 0 ? sqrt(lambda) : Scalar(0);
+  }
+
   template <class Box, class Range>
   bool still_complete(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range) const {
     const displacement_budget b = budget(box, range);
     if (!(b.room >= 0)) return false;
-    // max_i |x_i - F x_i(0)|^2, over raw arrays (an Eigen column loop costs twice as much)
+    return max_displacement2(x, b) <= b.room * b.room;
+  }
+
+  /// max_i |x_i - F x_i(0)|^2, over raw arrays (an Eigen column loop costs twice as much).
+  Scalar max_displacement2(const positions_t<Dim, Scalar>& x, const displacement_budget& b) const {
     Scalar delta2 = 0;
     const auto n = static_cast<std::ptrdiff_t>(x.cols());
     const Scalar* px = x.data();
@@ -156,7 +208,7 @@ class verlet_list {
         delta2 = u2 > delta2 ? u2 : delta2;
       }
     }
-    return delta2 <= b.room * b.room;
+    return delta2;
   }
 
   template <class Box, class Range>
@@ -213,6 +265,8 @@ class verlet_list {
   matrix_t<Dim, Scalar> m_a0_inv = matrix_t<Dim, Scalar>::Identity();
   // packed form, laid out from the half list on demand (m_packed_build: the build it holds)
   long m_packed_build = -1;
+  double m_bound = -1;                  // bound on the displacement since the build (< 0: none)
+  matrix_t<Dim, Scalar> m_bound_box = matrix_t<Dim, Scalar>::Identity();  // box it holds for
   std::vector<std::uint8_t> m_codes;  // image code of each half-list entry
   detail::image_codes<Dim> m_images;
   detail::packed_pairs<Dim> m_packed;

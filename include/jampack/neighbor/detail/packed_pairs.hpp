@@ -259,20 +259,40 @@ class packed_pairs {
     }
   }
 
-  /// Fills the position rows from x and the ghosts from the current box (write_tags first).
-  /// With x0 given, also returns max_i |x_i - F x0_i|^2 (F = `deformation`, the identity when
-  /// `same_box`): the Verlet rebuild test, done in the same pass over x.
+  /// What `load` measures while it copies x into the rows.
+  enum class measure {
+    nothing,
+    since_build,  ///< max_i |x_i - F x0_i|^2 (x0 the positions of the build)
+    since_load,   ///< max_i |x_i - x_i(previous load)|^2, read from the rows being overwritten
+  };
+
+  /// Fills the position rows from x and the ghosts from the current box (write_tags first), and
+  /// returns the displacement that `what` asks for (0 for nothing). With since_build, F is
+  /// `deformation` (the identity when `same_box`). Either is the Verlet rebuild test, or its
+  /// cheap bound, done in the same pass over x.
   template <class Box>
   double load(const positions_t<Dim, double>& x, const Box& box, const std::vector<std::array<long long, Dim>>& images,
-              const positions_t<Dim, double>* x0, const matrix_t<Dim, double>& deformation, bool same_box) {
+              measure what = measure::nothing, const positions_t<Dim, double>* x0 = nullptr,
+              const matrix_t<Dim, double>& deformation = matrix_t<Dim, double>::Identity(), bool same_box = true) {
     double* xr = m_x.data();
     const double* px = x.data();
     const index_type* particle = m_particle.data();
     double delta2 = 0;
-    if (!x0) {
+    if (what == measure::nothing) {
       for (index_type s = 0; s < m_n; ++s) {
         const double* xp = px + Dim * static_cast<std::ptrdiff_t>(particle[s]);
         for (int a = 0; a < Dim; ++a) xr[4 * s + a] = xp[a];
+      }
+    } else if (what == measure::since_load) {
+      for (index_type s = 0; s < m_n; ++s) {
+        const double* xp = px + Dim * static_cast<std::ptrdiff_t>(particle[s]);
+        double u2 = 0;
+        for (int a = 0; a < Dim; ++a) {
+          const double u = xp[a] - xr[4 * s + a];
+          xr[4 * s + a] = xp[a];
+          u2 += u * u;
+        }
+        delta2 = u2 > delta2 ? u2 : delta2;
       }
     } else if (same_box) {
       const double* p0 = x0->data();
