@@ -1,47 +1,156 @@
-// One evaluation of energy + forces + virial for 3D BD harmonic spheres at phi = 0.66, against
-// N, neighbor policy and scalar type. Counters, in plain numbers (nanoseconds of CPU time per
-// evaluation, not rates; CPU time because the benchmark machine is shared): ns per particle,
-// ns per contact (pair with r < D_ij), contacts per particle.
+// One evaluation of energy + forces + virial for 3D BD harmonic spheres (1.0 / 1.4, 50:50) at
+// phi = 0.66 (bench/support/packings.hpp), against N, packing (relaxed by FIRE, or random and
+// unrelaxed), neighbor policy, scalar type and loop (the packed kernel, or the generic loop).
+// Also the Verlet rebuild and the skin trade-off: evaluation cost against FIRE steps with
+// rebuilds.
+//
+// Counters are plain numbers computed from the CPU time of the timed loop (std::clock: the
+// benchmark machine is shared, and wall time counts the time other jobs hold the core):
+//   ns_per_particle   nanoseconds per evaluation per particle
+//   ns_per_contact    nanoseconds per evaluation per pair with r < D_ij
+//   contacts_per_particle, list_pairs_per_particle (Verlet half list, skin included),
+//   slots_per_particle (packed rows: list pairs plus padding).
+// The label names the loop that ran: avx512, avx2 or scalar (packed kernel), or generic.
+//
+//   cmake -S . -B build -DJAMPACK_NATIVE=ON && cmake --build build --target benchmarks
+//   build/bin/bench_forces --benchmark_filter=relaxed
 
 #include <benchmark/benchmark.h>
 
 #include <ctime>
-#include <jampack/jampack.hpp>
+
+#include "support/packings.hpp"
 
 namespace {
 
 using namespace jampack;
 
+enum packing_kind { relaxed_packing, random_packing_kind };
+
+template <class S>
+jb::packing<S> make_packing(packing_kind kind, index_type n) {
+  return kind == relaxed_packing ? jb::relaxed_bd<S>(n) : jb::random_bd<S>(n);
+}
+
 template <class S, class Nb>
-Nb make_neighbors() {
-  if constexpr (std::is_same_v<Nb, verlet_list<3, S>>) return Nb(S(0.1));
+Nb make_neighbors(double skin) {
+  if constexpr (std::is_same_v<Nb, verlet_list<3, S>>) return Nb(S(skin));
   else return Nb{};
 }
 
-template <class S, class Nb>
-void BM_energy_forces_virial(benchmark::State& state) {
+struct cpu_timer {
+  std::clock_t t0 = std::clock();
+  double ns() const { return 1e9 * static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC; }
+};
+
+template <class Scene>
+void set_counters(benchmark::State& state, const Scene& sc, double ns, index_type n, index_type contacts) {
+  const double evals = static_cast<double>(state.iterations());
+  state.counters["ns_per_particle"] = ns / (evals * n);
+  state.counters["ns_per_contact"] = ns / (evals * static_cast<double>(contacts));
+  state.counters["contacts_per_particle"] = static_cast<double>(contacts) / n;
+  if constexpr (requires { sc.neighbors().pair_count(); })
+    state.counters["list_pairs_per_particle"] = static_cast<double>(sc.neighbors().pair_count()) / n;
+  if constexpr (Scene::packed_kernel)
+    state.counters["slots_per_particle"] = static_cast<double>(sc.neighbors().packed().slot_count()) / n;
+}
+
+/// energy + forces + virial; `Generic` forces the generic loop (scene::compute_generic).
+template <class S, class Nb, packing_kind Kind, bool Generic = false>
+void BM_evaluate(benchmark::State& state) {
   const auto n = static_cast<index_type>(state.range(0));
-  auto p = random_packing<lees_edwards_box<3, S>>(bidisperse<S>(n), n, S(0.66), 1);
-  scene sc(harmonic<S>{}, p.sizes, p.box, make_neighbors<S, Nb>());
+  const double skin = state.range(1) / 1000.0;
+  auto p = make_packing<S>(Kind, n);
+  scene sc(harmonic<S>{}, p.sizes, p.box, make_neighbors<S, Nb>(skin));
   positions_t<3, S> f(3, n);
-  auto e = sc.evaluate(p.x, f);
-  const std::clock_t t0 = std::clock();
+  auto once = [&] {
+    if constexpr (Generic) return sc.template compute_generic<want_all>(p.x, &f);
+    else return sc.evaluate(p.x, f);
+  };
+  auto e = once();
+  const cpu_timer t;
   for (auto _ : state) {
-    e = sc.evaluate(p.x, f);
+    e = once();
     benchmark::DoNotOptimize(e);
     benchmark::DoNotOptimize(f.data());
   }
-  const double ns = 1e9 * static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
-  const double evals = static_cast<double>(state.iterations());
-  state.counters["ns_per_particle"] = ns / (evals * n);
-  state.counters["ns_per_contact"] = ns / (evals * static_cast<double>(e.contacts));
-  state.counters["contacts_per_particle"] = static_cast<double>(e.contacts) / n;
+  set_counters(state, sc, t.ns(), n, e.contacts);
+  state.SetLabel(Generic ? "generic" : decltype(sc)::kernel_name());
 }
 
-BENCHMARK_TEMPLATE(BM_energy_forces_virial, double, verlet_list<3, double>)->RangeMultiplier(10)->Range(1000, 1000000)->Arg(2000);
-BENCHMARK_TEMPLATE(BM_energy_forces_virial, long double, verlet_list<3, long double>)->Arg(2000);
-BENCHMARK_TEMPLATE(BM_energy_forces_virial, double, cell_list<3>)->Arg(2000);
-BENCHMARK_TEMPLATE(BM_energy_forces_virial, double, all_pairs)->Arg(2000);
+/// A Verlet rebuild: the cell grid, the half list, and (for the packed kernel) its layout and
+/// the first load of the rows; ns per particle.
+template <packing_kind Kind>
+void BM_verlet_rebuild(benchmark::State& state) {
+  const auto n = static_cast<index_type>(state.range(0));
+  const double skin = state.range(1) / 1000.0;
+  auto p = make_packing<double>(Kind, n);
+  scene sc(harmonic<>{}, p.sizes, p.box, verlet_list<3>(skin));
+  auto e = sc.energy(p.x);
+  const cpu_timer t;
+  for (auto _ : state) {
+    sc.neighbors().invalidate();
+    e = sc.energy(p.x);
+    benchmark::DoNotOptimize(e);
+  }
+  const double ns = t.ns();
+  // the energy pass itself, measured apart, is subtracted
+  const cpu_timer t2;
+  for (int k = 0; k < 20; ++k) benchmark::DoNotOptimize(e = sc.energy(p.x));
+  const double pass = t2.ns() / 20;
+  state.counters["ns_per_particle"] = (ns / static_cast<double>(state.iterations()) - pass) / n;
+  state.counters["list_pairs_per_particle"] = static_cast<double>(sc.neighbors().pair_count()) / n;
+}
+
+/// The skin trade-off: 2000 FIRE steps from the random packing (N = 2000), rebuilds included.
+void BM_fire_steps(benchmark::State& state) {
+  const index_type n = 2000;
+  const double skin = state.range(0) / 1000.0;
+  long steps = 0, builds = 0;
+  double ns = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto p = jb::random_bd<double>(n);
+    scene sc(harmonic<>{}, p.sizes, p.box, verlet_list<3>(skin));
+    energy_objective obj(sc, p.x);
+    fire_parameters fp;
+    fp.max_iterations = 2000;
+    state.ResumeTiming();
+    const cpu_timer t;
+    const auto res = fire(fp).minimize(obj, max_force_below{1e-14});
+    ns += t.ns();
+    steps += res.iterations;
+    builds += sc.neighbors().builds();
+  }
+  state.counters["ns_per_particle_step"] = ns / (static_cast<double>(steps) * n);
+  state.counters["steps_per_build"] = static_cast<double>(steps) / static_cast<double>(builds);
+}
+
+constexpr int skin_default = 100;  // 0.1 in thousandths
+
+void sizes_relaxed(benchmark::internal::Benchmark* b) {
+  for (long n : {1000L, 2000L, 8000L, 64000L, 216000L, 1000000L}) b->Args({n, skin_default});
+}
+void sizes_random(benchmark::internal::Benchmark* b) {
+  for (long n : {1000L, 2000L, 10000L, 100000L, 1000000L}) b->Args({n, skin_default});
+}
+
+// the headline: packed kernel on relaxed packings, N = 1e3 .. 1e6
+BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing)->Name("relaxed/verlet/double")->Apply(sizes_relaxed);
+BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, random_packing_kind)->Name("random/verlet/double")->Apply(sizes_random);
+// what the packed kernel buys: the generic loop on the same lists
+BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing, true)->Name("relaxed/verlet/double/generic")->Args({2000, skin_default})->Args({1000000, skin_default});
+BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, random_packing_kind, true)->Name("random/verlet/double/generic")->Args({2000, skin_default})->Args({1000000, skin_default});
+// double against long double (the generic loop: long double has no packed kernel)
+BENCHMARK_TEMPLATE(BM_evaluate, long double, verlet_list<3, long double>, relaxed_packing)->Name("relaxed/verlet/long_double")->Args({2000, skin_default});
+BENCHMARK_TEMPLATE(BM_evaluate, long double, verlet_list<3, long double>, random_packing_kind)->Name("random/verlet/long_double")->Args({2000, skin_default});
+// neighbor policies: all pairs, cell list rebuilt every evaluation, Verlet list
+BENCHMARK_TEMPLATE(BM_evaluate, double, cell_list<3>, relaxed_packing)->Name("relaxed/cell_list/double")->Args({2000, 0});
+BENCHMARK_TEMPLATE(BM_evaluate, double, all_pairs, relaxed_packing)->Name("relaxed/all_pairs/double")->Args({2000, 0});
+// skin: list length against rebuild frequency
+BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing)->Name("relaxed/verlet/double/skin")->Args({2000, 0})->Args({2000, 25})->Args({2000, 50})->Args({2000, 200})->Args({2000, 300});
+BENCHMARK_TEMPLATE(BM_verlet_rebuild, relaxed_packing)->Name("relaxed/verlet_rebuild")->Args({2000, 0})->Args({2000, 50})->Args({2000, skin_default})->Args({2000, 200})->Args({1000000, skin_default});
+BENCHMARK(BM_fire_steps)->Name("fire_steps/skin")->Arg(0)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(300)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# LAMMPS' pair loop on the benchmark packing, for docs/performance.md.
+#
+#   bench/lammps/run.sh [build-dir] [relaxed|random] [N] [steps]
+#
+# Writes the packing with jampack (build/bin/bench-write-packing, built by the `benchmarks`
+# target), tabulates the harmonic pair V(r) = (1/2)(1 - r/D)^2, r < D, for the three BD pairs
+# (LAMMPS has no harmonic/cut style; `pair_style table spline` interpolates the tabulated
+# quadratic to ~1e-14), and runs `steps` force evaluations on the frozen packing (no time
+# integration, so the atoms do not move; a Verlet list with the same 0.1 skin is built once).
+# Prints LAMMPS' and jampack's energies and pressures, and the Pair time per evaluation per
+# particle from LAMMPS' timing breakdown. Skips (exit 0) where lmp is not installed.
+set -euo pipefail
+
+build=${1:-build}
+kind=${2:-relaxed}
+n=${3:-2000}
+steps=${4:-1000}
+lmp=${LMP:-lmp}
+
+if ! command -v "$lmp" > /dev/null 2>&1; then
+  echo "bench/lammps/run.sh: '$lmp' not found; skipping the LAMMPS comparison (install lammps or set LMP)"
+  exit 0
+fi
+writer="$build/bin/bench-write-packing"
+if [ ! -x "$writer" ]; then
+  echo "bench/lammps/run.sh: $writer missing; run: cmake --build $build --target benchmarks" >&2
+  exit 1
+fi
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$writer" "$kind" "$n" "$work/packing.data" | tee "$work/jampack.txt"
+
+# tables: N points on [rlo, D], energy and force -dV/dr = (1 - r/D)/D
+python3 - "$work/harmonic.table" <<'PY'
+import sys
+points = 20000
+with open(sys.argv[1], "w") as out:
+    out.write("# harmonic V(r) = (1/2)(1 - r/D)^2 for r < D (jampack bench/lammps/run.sh)\n")
+    for name, d in (("BD11", 1.0), ("BD12", 1.2), ("BD22", 1.4)):
+        rlo = 1e-3 * d
+        out.write(f"\n{name}\nN {points} R {rlo!r} {d!r}\n\n")
+        for k in range(points):
+            r = rlo + (d - rlo) * k / (points - 1)
+            delta = 1.0 - r / d
+            out.write(f"{k + 1} {r!r} {0.5 * delta * delta!r} {delta / d!r}\n")
+PY
+
+cat > "$work/in.pair" <<IN
+units lj
+atom_style sphere
+boundary p p p
+read_data $work/packing.data
+pair_style table spline 20000
+pair_coeff 1 1 $work/harmonic.table BD11 1.0
+pair_coeff 1 2 $work/harmonic.table BD12 1.2
+pair_coeff 2 2 $work/harmonic.table BD22 1.4
+neighbor 0.1 bin
+neigh_modify delay 0 every 1 check yes
+thermo_style custom step pe press
+thermo_modify format float %.17g
+thermo $steps
+run $steps
+IN
+
+(cd "$work" && "$lmp" -in in.pair -log log.lammps -screen none) || { cat "$work/log.lammps" >&2; exit 1; }
+python3 - "$work/log.lammps" "$n" "$steps" "$work/jampack.txt" <<'PY'
+import re, sys
+log, n, steps, jp = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
+text = open(log).read()
+vals = dict(l.split() for l in open(jp) if l.strip())
+rows = re.findall(r"^\s*(\d+)\s+(\S+)\s+(\S+)\s*$", text, re.M)
+pe, press = float(rows[-1][1]), float(rows[-1][2])
+pair = re.search(r"^Pair\s*\|\s*(\S+)", text, re.M)
+neigh = re.search(r"^Neigh\s*\|\s*(\S+)", text, re.M)
+loop = re.search(r"Loop time of (\S+) on (\d+) procs", text)
+ver = re.search(r"LAMMPS \((.*?)\)", text)
+print(f"lammps_version {ver.group(1) if ver else 'unknown'}")
+print(f"lammps_energy_per_particle {pe:.17g}")
+print(f"energy_relative_difference {abs(pe - float(vals['jampack_energy_per_particle'])) / float(vals['jampack_energy_per_particle']):.3g}")
+print(f"lammps_pressure {press:.17g}")
+print(f"pressure_relative_difference {abs(press - float(vals['jampack_pressure'])) / float(vals['jampack_pressure']):.3g}")
+print(f"lammps_procs {loop.group(2)}")
+print(f"lammps_pair_seconds {pair.group(1)}")
+print(f"lammps_neigh_seconds {neigh.group(1)}")
+print(f"lammps_pair_ns_per_particle {float(pair.group(1)) * 1e9 / (steps * n):.2f}")
+PY
