@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 using namespace jt;
@@ -255,4 +256,33 @@ TEST_CASE("AQS rejects a strain step or range that is not finite and positive, n
   cp.dgamma = 0;
   CHECK_THROWS_AS(cyclic_shear(p.scene, p.x, cg, conv, cp), invalid_input);
   CHECK(p.scene.box().strain() == 0);  // nothing was sheared before the checks
+}
+
+TEST_CASE("a cyclic amplitude that is not a whole number of strain steps is refused or reached, never cut to nothing") {
+  // cyclic_shear runs round(amplitude / dgamma) steps a quarter cycle. With amplitude < dgamma/2
+  // (0 included) that is 0 steps: each "cycle" applies no strain, compares the packing with
+  // itself, and reports absorbing_cycle = 1, a reversible state that was never sheared. With
+  // amplitude = 1.4 dgamma it silently cycles to 1.0 dgamma. Either the call is rejected as
+  // bad input, or the cycle reaches the amplitude asked for.
+  conjugate_gradient cg;
+  const max_force_below conv{};
+  auto p = relaxed_packing<double>(64, 1);
+  for (double amplitude : {0.0, 4e-4, 1.4e-3}) {
+    CAPTURE(amplitude);
+    auto q = p;
+    cyclic_parameters cp;
+    cp.dgamma = 1e-3;
+    cp.amplitude = amplitude;
+    cp.cycles = 2;
+    double peak = 0;
+    try {
+      const auto out = cyclic_shear(q.scene, q.x, cg, conv, cp, constant_volume{},
+                                    [&](const auto& rec, auto&, auto&) { peak = std::max(peak, double(rec.gamma)); });
+      CHECK(out.steps > 0);
+      CHECK(peak == doctest::Approx(amplitude).epsilon(1e-12));
+      if (out.steps == 0) CHECK(out.absorbing_cycle == 0);  // no strain, no evidence of reversibility
+    } catch (const invalid_input& e) {
+      CHECK(std::string(e.what()).find("amplitude") != std::string::npos);
+    }
+  }
 }
