@@ -40,10 +40,17 @@ constexpr const char* scalar_name() {
 namespace detail {
 
 /// Nearest integer (ties away from zero) as a scalar. A cast instead of std::nearbyint: without
-/// SSE4.1 nearbyint is a library call, and this is on the minimum-image hot path.
+/// SSE4.1 nearbyint is a library call, and this is on the minimum-image hot path. For the
+/// standard floating types the half is given the sign of s by copysign, not by `s >= 0 ? ..`,
+/// which compilers may turn into a branch on the sign of a separation (a coin toss per pair);
+/// the two agree for every finite s, -0 included.
 template <class S>
 inline S round_nearest(S s) noexcept {
-  return static_cast<S>(static_cast<long long>(s + (s >= S(0) ? S(0.5) : S(-0.5))));
+  if constexpr (std::is_floating_point_v<S>) {
+    return static_cast<S>(static_cast<long long>(s + std::copysign(S(0.5), s)));
+  } else {
+    return static_cast<S>(static_cast<long long>(s + (s >= S(0) ? S(0.5) : S(-0.5))));
+  }
 }
 
 /// floor as a scalar, by the same cast (arguments here are fractional coordinates of moderate size).

@@ -61,8 +61,16 @@ struct lanes_scalar {
   static vec rsqrt(vec x) noexcept { return rsqrt_exact(x); }
   static mask less(vec a, vec b) noexcept { return a < b; }
   static mask greater_equal(vec a, vec b) noexcept { return a >= b; }
-  static vec select(mask m, vec a) noexcept { return m ? a : 0.0; }
-  static vec blend(mask m, vec a, vec b) noexcept { return m ? a : b; }
+  // Selections by bit masks, not `m ? a : 0`: compilers turn the conditional into a branch on
+  // the contact test (and move the division under it), which mispredicts for a third of the
+  // pairs. The AND keeps a when m and gives +0 (or -0 for negative a: sums are unchanged).
+  static vec select(mask m, vec a) noexcept {
+    return std::bit_cast<double>(std::bit_cast<std::uint64_t>(a) & (std::uint64_t(0) - std::uint64_t(m)));
+  }
+  static vec blend(mask m, vec a, vec b) noexcept {
+    const std::uint64_t k = std::uint64_t(0) - std::uint64_t(m);
+    return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & k) | (std::bit_cast<std::uint64_t>(b) & ~k));
+  }
   static vec abs(vec a) noexcept { return std::fabs(a); }
   static int count(mask m) noexcept { return m ? 1 : 0; }
   static void store(vec a, double* out) noexcept { out[0] = a; }

@@ -72,7 +72,7 @@ class verlet_list {
     using std::sqrt;
     using measure = typename detail::packed_pairs<Dim>::measure;
     const bool packed_now = m_valid && x.cols() == m_x0.cols() && m_packed_build == m_builds &&
-                            m_packed.width() == Width && m_packed.ghosts() == Ghosts;
+                            m_packed.width() == Width && m_packed.ghosts() == Ghosts && !m_images.overflowed();
     if (packed_now) {
       const auto b = budget(box, range);
       const matrix_t<Dim, Scalar> a = box.affine_matrix();
@@ -103,6 +103,12 @@ class verlet_list {
     if (m_packed_build != m_builds || m_packed.width() != Width || m_packed.ghosts() != Ghosts) {
       m_packed.build(Width, Ghosts, static_cast<index_type>(x.cols()), m_grid.particles(), m_begin, m_neighbors,
                      m_codes, m_images);
+      // packing adds the opposite images of pairs given to their second particle: that too
+      // may exceed the 255 codes
+      if (m_images.overflowed()) {
+        m_packed_build = -1;
+        return false;
+      }
       m_packed.write_tags(tag);
       m_packed_build = m_builds;
     }
