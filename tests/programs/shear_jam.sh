@@ -5,6 +5,9 @@
 SH="$BIN/jampack-shear"
 JAM="$BIN/jampack-jam"
 
+# column_of <csv> <name>: the column number of a header name (0 if absent)
+column_of() { awk -F, -v name="$2" 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == name) c = i} END {print c + 0}' "$1"; }
+
 # presence of every key a script reads: key_present <file> <key>...
 keys_present() {
   local file=$1
@@ -34,10 +37,13 @@ check "mu - sigma_xz / P" "$(awk '/^mu:/ {m = $2} /^sigma_xz:/ {s = $2} /^pressu
 # wide as the header, the strain going up by dgamma, the last row the summary's state
 check "CSV rows" "$(($(wc -l < s.csv) - 1))" "v == 6"
 check "CSV widths" "$(awk -F, 'NR == 1 {n = NF} NF != n {bad++} END {print bad + 0}' s.csv)" "v == 0"
-check "CSV steps 0..5" "$(awk -F, 'NR > 1 && $1 != NR - 2 {bad++} END {print bad + 0}' s.csv)" "v == 0"
-check "CSV strains k dgamma" "$(awk -F, 'NR > 1 {d = $2 - 0.001 * $1; if (d > 1e-15 || d < -1e-15) bad++} END {print bad + 0}' s.csv)" "v == 0"
-check "CSV status" "$(awk -F, 'NR > 1 && $NF != "converged" {bad++} END {print bad + 0}' s.csv)" "v == 0"
-col() { awk -F, -v name="$1" 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == name) c = i} END {print c}' s.csv; }
+# columns by name: the CSV may gain columns
+col() { column_of s.csv "$1"; }
+check "CSV has step, gamma, shear_stress, status" "$(col step) $(col gamma) $(col shear_stress) $(col status)" "v !~ /(^| )0( |$)/"
+check "CSV status" "$(awk -F, -v c="$(col status)" 'NR > 1 && $c != "converged" {bad++} END {print bad + 0}' s.csv)" "v == 0"
+check "CSV steps 0..5" "$(awk -F, -v c="$(col step)" 'NR > 1 && $c != NR - 2 {bad++} END {print bad + 0}' s.csv)" "v == 0"
+check "CSV strains k dgamma" \
+  "$(awk -F, -v k="$(col step)" -v g="$(col gamma)" 'NR > 1 {d = $g - 0.001 * $k; if (d > 1e-15 || d < -1e-15) bad++} END {print bad + 0}' s.csv)" "v == 0"
 check "CSV last shear_stress = sigma_xz" \
   "$(awk -F, -v c="$(col shear_stress)" -v s="$(value_of sigma_xz s.txt)" 'END {print ($c - s) / s}' s.csv)" \
   "v < 1e-12 && v > -1e-12"
@@ -58,6 +64,16 @@ check "cycles (stops when absorbed)" "$(value_of cycles c.txt)" "v == 1"
 check "cyclic steps" "$(value_of steps c.txt)" "v == 16"
 check "cyclic CSV rows" "$(($(wc -l < c.csv) - 1))" "v == 17"
 check "cyclic back at gamma 0" "$(value_of gamma c.txt)" "v == 0"
+
+# ---- constant pressure: P stays at P* = 1e-3 in every row while phi moves
+"$SH" --N 64 --phi 0.7 --ensemble pressure --pressure 1e-3 --dgamma 1e-3 --gamma-max 0.005 --csv p.csv > p.txt
+check "constant-pressure exit" $? "v == 0"
+check "constant-pressure status" "$(value_of status p.txt | sed 's/^converged$/1/')" "v == 1"
+check "constant-pressure pressure" "$(value_of pressure p.txt)" "v > 0.9999e-3 && v < 1.0001e-3"
+check "constant-pressure CSV rows" "$(($(wc -l < p.csv) - 1))" "v == 6"
+check "constant-pressure CSV P within 1e-4 of P*" \
+  "$(awk -F, -v c="$(column_of p.csv pressure)" 'NR > 1 {d = $c / 1e-3 - 1; if (d > 1e-4 || d < -1e-4) bad++} END {print bad + 0}' p.csv)" "v == 0"
+check "constant-pressure phi moved from 0.7" "$(value_of phi p.txt)" "v < 0.69 || v > 0.71"
 
 # ---- jamming densities: two 2D samples
 "$JAM" --N 32 --dim 2 --phi 0.8 --samples 2 --threads 2 --dphi-min 1e-5 --final-cycle false > j.txt 2> j.err
@@ -80,9 +96,12 @@ check "jampack-jam --eos-to exit" $? "v == 0"
 phij=$(value_of sample_0_phi_J e.txt)
 check "EOS rows = ceil((0.9 - phi_J) / 0.01)" \
   "$(awk -v p="$phij" -v n="$(($(wc -l < eos.csv) - 1))" 'BEGIN {k = int((0.9 - p) / 0.01); if (k * 0.01 < 0.9 - p - 1e-9) k++; print n - k}')" "v == 0"
-check "EOS last phi" "$(tail -n 1 eos.csv | cut -d, -f2)" "v > 0.8999999999 && v < 0.9000000001"
+phi_c=$(column_of eos.csv phi)
+p_c=$(column_of eos.csv pressure)
+check "EOS columns phi, pressure" "$phi_c $p_c" "v !~ /(^| )0( |$)/"
+check "EOS last phi" "$(awk -F, -v c="$phi_c" 'END {print $c}' eos.csv)" "v > 0.8999999999 && v < 0.9000000001"
 # compression steps of 0.01 are large enough to rearrange the packing, so P need not rise at
 # every step; it is positive everywhere above phi_J and well above its first value at the end
-check "EOS pressure > 0" "$(awk -F, 'NR > 1 && $4 <= 0 {bad++} END {print bad + 0}' eos.csv)" "v == 0"
-check "EOS P(0.9) / P(first)" "$(awk -F, 'NR == 2 {p = $4} END {print $4 / p}' eos.csv)" "v > 3"
+check "EOS pressure > 0" "$(awk -F, -v c="$p_c" 'NR > 1 && $c <= 0 {bad++} END {print bad + 0}' eos.csv)" "v == 0"
+check "EOS P(0.9) / P(first)" "$(awk -F, -v c="$p_c" 'NR == 2 {p = $c} END {print $c / p}' eos.csv)" "v > 3"
 finish

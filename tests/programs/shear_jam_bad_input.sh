@@ -16,6 +16,10 @@ expect_fail "--ftol is 0" s.csv "$SH" --N 64 --ftol 0 --csv s.csv
 expect_fail "--criterion is 'loose'" s.csv "$SH" --N 64 --criterion loose --csv s.csv
 expect_fail "unrecognised option '--bogus'|unrecognized option '--bogus'" s.csv "$SH" --bogus 1 --csv s.csv
 expect_fail "--dgamma" s.csv "$SH" --N 64 --dgamma abc --csv s.csv
+expect_fail "--pressure is -0.001" s.csv "$SH" --N 64 --ensemble pressure --pressure -1e-3 --csv s.csv
+expect_fail "--pressure is 0" s.csv "$SH" --N 64 --ensemble pressure --pressure 0 --csv s.csv
+expect_fail "--ensemble pressure needs --pressure" s.csv "$SH" --N 64 --ensemble pressure --csv s.csv
+expect_fail "--ensemble is 'enthalpy'" s.csv "$SH" --N 64 --ensemble enthalpy --csv s.csv
 
 expect_fail "--samples is 0" j.data "$JAM" --N 32 --samples 0 --output j.data
 expect_fail "--samples is -2" j.data "$JAM" --N 32 --samples -2 --output j.data
