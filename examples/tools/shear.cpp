@@ -14,6 +14,7 @@
 #include "run_options.hpp"
 
 #include <cmath>
+#include <ctime>
 #include <type_traits>
 #include <vector>
 
@@ -26,18 +27,19 @@ void csv_header(std::ostream& o) {
   o << "step,gamma,energy_per_particle,pressure";
   for (int a = 0; a < Dim; ++a)
     for (int b = a; b < Dim; ++b) o << "," << tools::stress_key(a, b);
-  o << ",shear_stress,mu,phi,Z,Z_NR,rattlers,max_force,force_evals,iterations,status\n";
+  o << ",shear_stress,mu,phi,Z,Z_NR,rattlers,max_force,pressure_error,force_evals,iterations,status,wall_s,cpu_s\n";
 }
 
 template <int Dim, class S>
-void csv_row(std::ostream& o, const aqs_record<Dim, S>& r) {
+void csv_row(std::ostream& o, const aqs_record<Dim, S>& r, double wall_s) {
   const auto& s = r.observed;
   o << r.step << "," << double(r.gamma) << "," << double(s.energy_per_particle) << "," << double(s.pressure);
   for (int a = 0; a < Dim; ++a)
     for (int b = a; b < Dim; ++b) o << "," << double(s.stress(a, b));
   o << "," << double(s.shear_stress) << "," << double(s.mu) << "," << double(s.phi) << "," << s.contacts.z << ","
     << s.contacts.z_nr << "," << s.contacts.rattlers << "," << double(r.relaxation.max_force) << ","
-    << r.relaxation.force_evaluations << "," << r.relaxation.iterations << "," << to_string(r.relaxation.status) << "\n";
+    << double(r.relaxation.pressure_error) << "," << r.relaxation.force_evaluations << "," << r.relaxation.iterations << ","
+    << to_string(r.relaxation.status) << "," << wall_s << "," << double(std::clock()) / CLOCKS_PER_SEC << "\n";
 }
 
 template <int Dim, class S, class Pot, class Ensemble>
@@ -61,11 +63,11 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
   tools::progress_line progress;
   return tools::with_minimizer(vm, [&](auto& minimizer) {
     auto first = relax(scene, x, minimizer, conv, ensemble);
-    if (csv.active()) csv_row(csv.stream(), first);
+    if (csv.active()) csv_row(csv.stream(), first, progress.elapsed());
     const S phi_initial = first.observed.phi;
     aqs_result<Dim, S> out;
     auto observer = [&](const aqs_record<Dim, S>& r, const auto&, const auto&) {
-      if (csv.active()) csv_row(csv.stream(), r);
+      if (csv.active()) csv_row(csv.stream(), r, progress.elapsed());
       g_series.push_back(double(r.gamma));
       phi_series.push_back(double(r.observed.phi));
       p_series.push_back(double(r.observed.pressure));

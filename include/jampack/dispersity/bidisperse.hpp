@@ -22,7 +22,7 @@ class bidisperse {
 
   bidisperse() = default;
   /// N particles, the first N - round(N * fraction_large) small, the rest large.
-  bidisperse(index_type n, Scalar d_small = 1, Scalar d_large = Scalar(1.4),
+  bidisperse(index_type n, Scalar d_small = 1, Scalar d_large = Scalar(7) / Scalar(5),
              double fraction_large = 0.5)
       : bidisperse(make_types(n, fraction_large), d_small, d_large) {}
   /// Explicit types: 0 small, 1 large.
@@ -69,7 +69,7 @@ class bidisperse {
     return t;
   }
   std::vector<std::uint8_t> m_types;
-  Scalar m_table[3] = {1, Scalar(1.2), Scalar(1.4)};
+  Scalar m_table[3] = {1, Scalar(6) / Scalar(5), Scalar(7) / Scalar(5)};
 };
 static_assert(SwappableDispersity<bidisperse<>> && ClassedDispersity<bidisperse<>>);
 

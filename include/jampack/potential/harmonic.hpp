@@ -31,10 +31,11 @@ struct harmonic {
     return {(Scalar(0.5) * epsilon) * (delta * delta), (epsilon * inv_d) * (delta * rinv)};
   }
   constexpr Scalar energy(Scalar r, Scalar d) const noexcept {
+    if (!(r < d)) return Scalar(0);
     const Scalar delta = Scalar(1) - r / d;
     return Scalar(0.5) * epsilon * delta * delta;
   }
-  constexpr Scalar stiffness(Scalar /*r*/, Scalar d) const noexcept { return epsilon / (d * d); }
+  constexpr Scalar stiffness(Scalar r, Scalar d) const noexcept { return r < d ? epsilon / (d * d) : Scalar(0); }
   constexpr Scalar cutoff(Scalar d) const noexcept { return d; }
 };
 static_assert(PairPotential<harmonic<double>>);

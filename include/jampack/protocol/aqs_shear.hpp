@@ -156,6 +156,9 @@ aqs_result<Scene::dim, typename Scene::scalar_type> cyclic_shear(Scene& scene, t
   aqs_result<Scene::dim, S> out;
   const S gamma0 = scene.box().strain();
   const long quarter = std::llround(p.amplitude / p.dgamma);
+  if (quarter < 1)
+    detail::throw_invalid("cyclic amplitude ", p.amplitude, " is below half the strain step ", p.dgamma,
+                          ": a cycle would not move; use an amplitude of at least one step");
   // strain at step j of a cycle of 4 quarters: up, down through zero, back up
   auto target = [&](long j) -> S {
     const long k = j <= quarter ? j : (j <= 3 * quarter ? 2 * quarter - j : j - 4 * quarter);
