@@ -258,12 +258,13 @@ TEST_CASE("AQS rejects a strain step or range that is not finite and positive, n
   CHECK(p.scene.box().strain() == 0);  // nothing was sheared before the checks
 }
 
-TEST_CASE("a cyclic amplitude that is not a whole number of strain steps is refused or reached, never cut to nothing") {
+TEST_CASE("a cyclic amplitude that is not a whole number of strain steps is refused or reached, never rounded silently") {
   // cyclic_shear runs round(amplitude / dgamma) steps a quarter cycle. With amplitude < dgamma/2
-  // (0 included) that is 0 steps: each "cycle" applies no strain, compares the packing with
-  // itself, and reports absorbing_cycle = 1, a reversible state that was never sheared. With
-  // amplitude = 1.4 dgamma it silently cycles to 1.0 dgamma. Either the call is rejected as
-  // bad input, or the cycle reaches the amplitude asked for.
+  // (0 included) that would be 0 steps: each "cycle" would apply no strain, compare the packing
+  // with itself and report absorbing_cycle = 1, a reversible state never sheared. With
+  // amplitude = 1.4 dgamma the cycle silently goes to 1.0 dgamma, and nothing reports the
+  // amplitude actually used. Either the call is rejected as bad input, or the cycle reaches the
+  // amplitude asked for.
   conjugate_gradient cg;
   const max_force_below conv{};
   auto p = relaxed_packing<double>(64, 1);
