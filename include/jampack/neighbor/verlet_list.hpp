@@ -217,20 +217,159 @@ class verlet_list {
     return delta2;
   }
 
-  template <class Box, class Range>
-  void build(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range) {
+  // The pair search of a build. With three or more cells on every axis the 3^Dim cells around
+  // a cell are distinct, and the stencil offset itself says through which face a neighbour cell
+  // was reached: positions wrapped into the reduced cell, x' = x - h k (k = floor of the
+  // fractional coordinates), give every pair within range as d = x'_i - x'_j - h w, w the wrap
+  // of the offset, with no rounding to the nearest image, and its lattice image as
+  // h (k_i - k_j + w). Each pair is met once, from the half shell of cells ahead of it (dz > 0,
+  // or dz = 0 and dy > 0, or the same row and later in cell order), and the cells of one row of
+  // x are contiguous in cell order, so a particle scans 5 runs of particles (7 at a wrap in x)
+  // instead of 27 cells; candidates are accepted without a branch (the output index advances
+  // by r < cut), then sorted into the half list by counting.
+  template <bool Images, class Box, class Range>
+  void search_by_stencil(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range) {
     using std::round;
     const auto n = static_cast<index_type>(x.cols());
-    m_a0 = box.affine_matrix();
-    m_a0_inv = m_a0.inverse();
-    // lattice images of the pairs, for the ghosts of a packed form (double lists only)
-    constexpr bool images = std::is_same_v<Scalar, double>;
-    m_images.clear();
-    m_codes.clear();
-    m_grid.build(x, box, range.max + m_skin);
     const auto& p = m_grid.particles();
-    m_begin.assign(static_cast<std::size_t>(n) + 1, 0);
-    m_neighbors.clear();
+    const auto& shape = m_grid.shape();
+    const int nx = shape[0];
+    matrix_t<Dim, Scalar> h;
+    for (int k = 0; k < Dim; ++k) h.col(k) = box.cartesian(vector_t<Dim, Scalar>::Unit(k));
+    // reduced-cell image n -> its coordinates in the basis of the unreduced affine matrix
+    matrix_t<Dim, Scalar> to_affine = (m_a0_inv * h).eval();
+    for (int a = 0; a < Dim; ++a)
+      for (int c = 0; c < Dim; ++c) to_affine(a, c) = round(to_affine(a, c));
+    m_xw.resize(static_cast<std::size_t>(Dim) * static_cast<std::size_t>(n));
+    m_kw.resize(static_cast<std::size_t>(Dim) * static_cast<std::size_t>(n));
+    for (index_type q = 0; q < n; ++q) {
+      const index_type i = p[static_cast<std::size_t>(q)];
+      const vector_t<Dim, Scalar> si = box.fractional(x.col(i).eval());
+      vector_t<Dim, Scalar> k;
+      for (int a = 0; a < Dim; ++a) k[a] = detail::floor_fast(si[a]);
+      const vector_t<Dim, Scalar> xw = x.col(i) - box.cartesian(k);
+      for (int a = 0; a < Dim; ++a) {
+        m_xw[static_cast<std::size_t>(Dim * q + a)] = xw[a];
+        m_kw[static_cast<std::size_t>(Dim * q + a)] = static_cast<int>(k[a]);
+      }
+    }
+    // candidates: (i, j) and the lattice image of x_i - x_j, written for every candidate and
+    // kept by advancing `found` when within range
+    using found_pair = found_record;
+    std::vector<found_pair>& out = m_found;
+    std::size_t found = 0;
+    auto scan = [&](const Scalar* xi, const int* ki, index_type i, index_type b0, index_type b1,
+                    const std::array<int, Dim>& w, const vector_t<Dim, Scalar>& shift) {
+      if (b1 <= b0) return;
+      if (out.size() < found + static_cast<std::size_t>(b1 - b0)) out.resize(2 * (found + static_cast<std::size_t>(b1 - b0)) + 64);
+      for (index_type b = b0; b < b1; ++b) {
+        const index_type j = p[static_cast<std::size_t>(b)];
+        const Scalar* xj = m_xw.data() + Dim * static_cast<std::size_t>(b);
+        const int* kj = m_kw.data() + Dim * static_cast<std::size_t>(b);
+        Scalar r2 = 0;
+        for (int a = 0; a < Dim; ++a) {
+          const Scalar d = xi[a] - xj[a] - shift[a];
+          r2 += d * d;
+        }
+        const Scalar cut = range.pair(i, j) + m_skin;  // unconditionally: a test first would branch
+        found_pair& f = out[found];
+        f.i = i;
+        f.j = j;
+        for (int a = 0; a < Dim; ++a) f.image[static_cast<std::size_t>(a)] = ki[a] - kj[a] + w[static_cast<std::size_t>(a)];
+        found += r2 < cut * cut ? 1 : 0;
+      }
+    };
+    for (index_type q = 0; q < n; ++q) {
+      const index_type i = p[static_cast<std::size_t>(q)];
+      const Scalar* xi = m_xw.data() + Dim * static_cast<std::size_t>(q);
+      const int* ki = m_kw.data() + Dim * static_cast<std::size_t>(q);
+      int c = m_grid.cell_of(i);
+      std::array<int, Dim> ck;
+      for (int a = 0; a < Dim; ++a) {
+        ck[static_cast<std::size_t>(a)] = c % shape[static_cast<std::size_t>(a)];
+        c /= shape[static_cast<std::size_t>(a)];
+      }
+      // one row of x at offsets (dy, dz), cells cx + [lo, hi] (lo >= -1, hi <= 1), from `first`
+      auto row = [&](int dy, int dz, int lo, int hi, index_type first) {
+        std::array<int, Dim> w{};
+        vector_t<Dim, Scalar> shift = vector_t<Dim, Scalar>::Zero();
+        int base = 0;
+        for (int a = Dim - 1; a >= 1; --a) {
+          const int na = shape[static_cast<std::size_t>(a)];
+          int v = ck[static_cast<std::size_t>(a)] + (a == 1 ? dy : dz);
+          const int wa = v < 0 ? -1 : (v >= na ? 1 : 0);
+          v -= wa * na;
+          w[static_cast<std::size_t>(a)] = wa;
+          if (wa != 0) shift += Scalar(wa) * h.col(a);
+          base = base * na + v;
+        }
+        base *= nx;
+        const int cx = ck[0];
+        // cells cx+lo .. cx+hi, split where they wrap in x
+        int a0 = cx + lo, a1 = cx + hi;
+        if (a0 < 0) {  // cell nx - 1 seen through the lower x face
+          std::array<int, Dim> wl = w;
+          wl[0] = -1;
+          scan(xi, ki, i, m_grid.cell_begin(base + nx - 1), m_grid.cell_begin(base + nx), wl, (shift - h.col(0)).eval());
+          a0 = 0;
+        }
+        int a1_in = a1 >= nx ? nx - 1 : a1;
+        const index_type b0 = std::max(first, m_grid.cell_begin(base + a0));
+        scan(xi, ki, i, b0, m_grid.cell_begin(base + a1_in + 1), w, shift);
+        if (a1 >= nx) {  // cell 0 seen through the upper x face
+          std::array<int, Dim> wu = w;
+          wu[0] = 1;
+          scan(xi, ki, i, m_grid.cell_begin(base), m_grid.cell_begin(base + 1), wu, (shift + h.col(0)).eval());
+        }
+      };
+      // the half shell: the own row from the next particle on (own cell, then cx + 1), ...
+      row(0, 0, 0, 1, q + 1);
+      if constexpr (Dim == 2) {
+        row(1, 0, -1, 1, 0);
+      } else {
+        row(1, 0, -1, 1, 0);
+        for (int dy = -1; dy <= 1; ++dy) row(dy, 1, -1, 1, 0);
+      }
+    }
+    // counting sort into the half list: row min(i, j), image of x_min - x_max
+    for (std::size_t k = 0; k < found; ++k) {
+      const found_pair& f = out[k];
+      ++m_begin[static_cast<std::size_t>(std::min(f.i, f.j)) + 1];
+    }
+    for (index_type i = 0; i < n; ++i) m_begin[static_cast<std::size_t>(i) + 1] += m_begin[static_cast<std::size_t>(i)];
+    m_neighbors.resize(found);
+    if constexpr (Images) m_codes.resize(found);
+    m_fill.assign(m_begin.begin(), m_begin.end() - 1);
+    for (std::size_t k = 0; k < found; ++k) {
+      const found_pair& f = out[k];
+      const bool flip = f.j < f.i;
+      const auto at = static_cast<std::size_t>(m_fill[static_cast<std::size_t>(flip ? f.j : f.i)]++);
+      m_neighbors[at] = flip ? f.i : f.j;
+      if constexpr (Images) {
+        std::array<long long, Dim> img{};
+        bool zero = true;
+        vector_t<Dim, Scalar> nr;
+        for (int a = 0; a < Dim; ++a) {
+          const int v = flip ? -f.image[static_cast<std::size_t>(a)] : f.image[static_cast<std::size_t>(a)];
+          nr[a] = Scalar(v);
+          zero = zero && v == 0;
+        }
+        if (!zero) {
+          const vector_t<Dim, Scalar> nu = to_affine * nr;
+          for (int a = 0; a < Dim; ++a) img[static_cast<std::size_t>(a)] = static_cast<long long>(round(nu[a]));
+        }
+        m_codes[at] = m_images.code(img);
+      }
+    }
+  }
+
+  // The pair search for grids of fewer than three cells on some axis (small boxes): every
+  // candidate of the adjacent cells through the box's minimum image.
+  template <bool Images, class Box, class Range>
+  void search_by_minimum_image(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range) {
+    using std::round;
+    const auto n = static_cast<index_type>(x.cols());
+    const auto& p = m_grid.particles();
     for (index_type i = 0; i < n; ++i) {
       const vector_t<Dim, Scalar> xi = x.col(i);
       m_grid.for_each_adjacent(m_grid.cell_of(i), [&](int c2) {
@@ -242,7 +381,7 @@ class verlet_list {
           const vector_t<Dim, Scalar> d = box.minimum_image(raw);
           if (!(d.squaredNorm() < cut * cut)) continue;
           m_neighbors.push_back(j);
-          if constexpr (images) {
+          if constexpr (Images) {
             // the lattice vector raw - d in the basis of the build's affine matrix
             std::array<long long, Dim> img{};
             if (d != raw) {
@@ -255,6 +394,25 @@ class verlet_list {
       });
       m_begin[static_cast<std::size_t>(i) + 1] = static_cast<index_type>(m_neighbors.size());
     }
+  }
+
+  template <class Box, class Range>
+  void build(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range) {
+    using std::round;
+    const auto n = static_cast<index_type>(x.cols());
+    m_a0 = box.affine_matrix();
+    m_a0_inv = m_a0.inverse();
+    // lattice images of the pairs, for the ghosts of a packed form (double lists only)
+    constexpr bool images = std::is_same_v<Scalar, double>;
+    m_images.clear();
+    m_codes.clear();
+    m_grid.build(x, box, range.max + m_skin);
+    m_begin.assign(static_cast<std::size_t>(n) + 1, 0);
+    m_neighbors.clear();
+    bool stencil = true;
+    for (int k = 0; k < Dim; ++k) stencil = stencil && m_grid.shape()[static_cast<std::size_t>(k)] >= 3;
+    if (stencil) search_by_stencil<images>(x, box, range);
+    else search_by_minimum_image<images>(x, box, range);
     m_x0 = x;
     m_valid = true;
     ++m_builds;
@@ -264,6 +422,14 @@ class verlet_list {
   bool m_valid = false;
   long m_builds = 0;
   detail::cell_grid<Dim> m_grid;
+  std::vector<Scalar> m_xw;        // build scratch: wrapped positions in cell order
+  std::vector<int> m_kw;           // ... and their cell images k
+  struct found_record {
+    index_type i, j;
+    std::array<int, Dim> image;
+  };
+  std::vector<found_record> m_found;  // ... the pairs the search met
+  std::vector<index_type> m_fill;     // ... and the counting sort's cursors
   std::vector<index_type> m_begin;
   std::vector<index_type> m_neighbors;
   positions_t<Dim, Scalar> m_x0;

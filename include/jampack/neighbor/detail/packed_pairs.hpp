@@ -47,7 +47,7 @@
 #include <cstring>
 #include <memory>
 #include <new>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "../../core/config.hpp"
@@ -85,8 +85,11 @@ class image_codes {
   }
   /// Code of n, added if new; 0 on overflow (and overflowed() turns true).
   std::uint8_t code(const image& n) {
-    for (std::size_t c = 0; c < m_images.size(); ++c)
-      if (m_images[c] == n) return static_cast<std::uint8_t>(c);
+    for (std::size_t c = 0; c < m_images.size(); ++c) {
+      bool same = true;
+      for (int k = 0; k < Dim; ++k) same = same && m_images[c][static_cast<std::size_t>(k)] == n[static_cast<std::size_t>(k)];
+      if (same) return static_cast<std::uint8_t>(c);
+    }
     if (m_images.size() == 255) {
       m_overflow = true;
       return 0;
@@ -153,11 +156,17 @@ class packed_pairs {
     std::copy(order.begin(), order.end(), m_particle.begin());
     const index_type window = 8 * width;
     if (width > 1)
-      for (index_type w0 = 0; w0 < n; w0 += window)
-        std::stable_sort(m_particle.begin() + w0, m_particle.begin() + std::min(n, w0 + window),
-                         [&](index_type a, index_type b) {
-                           return m_load[static_cast<std::size_t>(a)] > m_load[static_cast<std::size_t>(b)];
-                         });
+      for (index_type w0 = 0; w0 < n; w0 += window) {  // stable insertion sort of a short window
+        const index_type w1 = std::min(n, w0 + window);
+        for (index_type a = w0 + 1; a < w1; ++a) {
+          const index_type v = m_particle[static_cast<std::size_t>(a)];
+          const index_type lv = m_load[static_cast<std::size_t>(v)];
+          index_type b = a;
+          for (; b > w0 && m_load[static_cast<std::size_t>(m_particle[static_cast<std::size_t>(b - 1)])] < lv; --b)
+            m_particle[static_cast<std::size_t>(b)] = m_particle[static_cast<std::size_t>(b - 1)];
+          m_particle[static_cast<std::size_t>(b)] = v;
+        }
+      }
     m_slot.resize(un);
     for (index_type s = 0; s < n; ++s) m_slot[static_cast<std::size_t>(m_particle[static_cast<std::size_t>(s)])] = s;
     // 3. entries of each row (partner particle and image), grouped by row
@@ -181,48 +190,51 @@ class packed_pairs {
           m_entry_code[e] = c == 0 ? std::uint8_t(0) : images.negated(c);
         }
       }
-    // 4. ghosts: one per (particle, nonzero image) met
+    // 4. ghosts: one per (particle, nonzero image) met, numbered in key order
     m_ghost_particle.clear();
     m_ghost_code.clear();
-    m_ghost_index.clear();
+    m_ghost_keys.clear();
     m_entry_slot.resize(neighbors.size());
     for (std::size_t e = 0; e < m_entry_partner.size(); ++e) {
       const index_type q = m_entry_partner[e];
-      if (!ghosts || m_entry_code[e] == 0) {
-        m_entry_slot[e] = m_slot[static_cast<std::size_t>(q)];
-        continue;
+      m_entry_slot[e] = m_slot[static_cast<std::size_t>(q)];
+      if (ghosts && m_entry_code[e] != 0)
+        m_ghost_keys.push_back({static_cast<std::uint64_t>(q) << 8 | m_entry_code[e], e});
+    }
+    std::sort(m_ghost_keys.begin(), m_ghost_keys.end());
+    for (std::size_t k = 0; k < m_ghost_keys.size(); ++k) {
+      const std::uint64_t key = m_ghost_keys[k].first;
+      if (k == 0 || key != m_ghost_keys[k - 1].first) {
+        m_ghost_particle.push_back(static_cast<index_type>(key >> 8));
+        m_ghost_code.push_back(static_cast<std::uint8_t>(key & 0xff));
       }
-      const std::uint64_t key = (static_cast<std::uint64_t>(q) << 8) | m_entry_code[e];
-      const auto [it, fresh] = m_ghost_index.try_emplace(key, static_cast<index_type>(m_ghost_particle.size()));
-      if (fresh) {
-        m_ghost_particle.push_back(q);
-        m_ghost_code.push_back(m_entry_code[e]);
-      }
-      m_entry_slot[e] = m_rows + it->second;
+      m_entry_slot[m_ghost_keys[k].second] = m_rows + ghost_count() - 1;
     }
     const auto dummy = static_cast<std::int32_t>(m_rows + ghost_count());  // first of 8 W dummies
     // 5. slices
     const index_type n_slices = m_rows / width;
     m_slice_begin.assign(static_cast<std::size_t>(n_slices) + 1, 0);
-    m_columns.clear();
     for (index_type sl = 0; sl < n_slices; ++sl) {
       index_type longest = 0;
       for (int l = 0; l < width; ++l) {
         const index_type p = m_particle[static_cast<std::size_t>(sl * width + l)];
         if (p >= 0) longest = std::max(longest, m_load[static_cast<std::size_t>(p)]);
       }
-      for (index_type c = 0; c < longest; ++c)
-        for (int l = 0; l < width; ++l) {
-          const index_type p = m_particle[static_cast<std::size_t>(sl * width + l)];
-          const bool real = p >= 0 && c < m_load[static_cast<std::size_t>(p)];
-          const std::int32_t pad = dummy + static_cast<std::int32_t>((sl % 8) * width + l);
-          m_columns.push_back(4 * (real ? m_entry_slot[static_cast<std::size_t>(m_entry_begin[static_cast<std::size_t>(p)] + c)]
-                                        : pad));
-        }
       m_slice_begin[static_cast<std::size_t>(sl) + 1] = m_slice_begin[static_cast<std::size_t>(sl)] + longest;
     }
-    // a few columns of dummies past the end, so that the kernel may prefetch ahead unchecked
-    for (int k = 0; k < prefetch_distance * width; ++k) m_columns.push_back(4 * dummy);
+    // and a few columns of dummies past the end, so that the kernel may prefetch ahead unchecked
+    const auto n_columns = static_cast<std::size_t>(m_slice_begin.back());
+    m_columns.assign((n_columns + prefetch_distance) * static_cast<std::size_t>(width), 4 * dummy);
+    for (index_type sl = 0; sl < n_slices; ++sl)
+      for (int l = 0; l < width; ++l) {
+        const index_type p = m_particle[static_cast<std::size_t>(sl * width + l)];
+        const index_type len = p >= 0 ? m_load[static_cast<std::size_t>(p)] : 0;
+        const index_type c0 = m_slice_begin[static_cast<std::size_t>(sl)], c1 = m_slice_begin[static_cast<std::size_t>(sl) + 1];
+        const std::int32_t pad = 4 * (dummy + static_cast<std::int32_t>((sl % 8) * width + l));
+        const std::int32_t* slots = len > 0 ? m_entry_slot.data() + m_entry_begin[static_cast<std::size_t>(p)] : nullptr;
+        std::int32_t* col = m_columns.data() + static_cast<std::size_t>(width) * static_cast<std::size_t>(c0) + l;
+        for (index_type c = 0; c < c1 - c0; ++c) col[static_cast<std::size_t>(width) * static_cast<std::size_t>(c)] = c < len ? 4 * slots[c] : pad;
+      }
     const auto total_rows = static_cast<std::size_t>(dummy) + static_cast<std::size_t>(dummies());
     if (total_rows > static_cast<std::size_t>(INT32_MAX / 4) || static_cast<std::size_t>(Dim) * un > UINT32_MAX)
       detail::throw_invalid("packed list of ", total_rows, " rows overflows its 32-bit offsets");
@@ -362,8 +374,8 @@ class packed_pairs {
   // build scratch, kept to avoid reallocations
   std::vector<index_type> m_load, m_entry_begin, m_fill, m_entry_partner, m_entry_slot;
   std::vector<std::uint8_t> m_entry_code;
-  std::vector<bool> m_owner_is_i;
-  std::unordered_map<std::uint64_t, index_type> m_ghost_index;
+  std::vector<std::uint8_t> m_owner_is_i;
+  std::vector<std::pair<std::uint64_t, std::size_t>> m_ghost_keys;  // ((particle, code), entry)
 };
 
 }  // namespace jampack::detail
