@@ -140,7 +140,8 @@ struct cyclic_parameters {
   double stress_threshold = 1e-11;
 };
 
-/// Cyclic shear 0 -> A -> 0 -> -A -> 0 around the current strain, `cycles` times. After each
+/// Cyclic shear 0 -> A -> 0 -> -A -> 0 around the current strain, `cycles` times, in steps of
+/// dgamma (the last step of each leg is shorter if A is not a multiple of dgamma). After each
 /// cycle the configuration is compared with the one at its start (minimum-image displacement
 /// of every particle); the first cycle after which all moved less than return_tolerance is the
 /// absorbing cycle (the state is a limit cycle of period one).
@@ -155,21 +156,41 @@ aqs_result<Scene::dim, typename Scene::scalar_type> cyclic_shear(Scene& scene, t
   if (p.cycles < 0) detail::throw_invalid("cycle count is ", p.cycles, "; it must be >= 0");
   aqs_result<Scene::dim, S> out;
   const S gamma0 = scene.box().strain();
-  const long quarter = std::llround(p.amplitude / p.dgamma);
-  if (quarter < 1)
-    detail::throw_invalid("cyclic amplitude ", p.amplitude, " is below half the strain step ", p.dgamma,
-                          ": a cycle would not move; use an amplitude of at least one step");
-  // strain at step j of a cycle of 4 quarters: up, down through zero, back up
-  auto target = [&](long j) -> S {
-    const long k = j <= quarter ? j : (j <= 3 * quarter ? 2 * quarter - j : j - 4 * quarter);
-    return gamma0 + S(k) * S(p.dgamma);
-  };
+  if (!(p.amplitude > 0)) detail::throw_invalid("cyclic amplitude is ", p.amplitude, "; it must be > 0");
+  // one cycle: 0 -> A -> -A -> 0 in steps of dgamma. When A is a whole number K of steps the
+  // targets are exactly k dgamma (as in aqs_shear); otherwise each leg ends with a shorter step
+  // on its turning point, so the amplitude asked for is the amplitude sheared.
+  const std::vector<S> path = [&] {
+    std::vector<S> v;
+    const S a = S(p.amplitude), dg = S(p.dgamma);
+    const double ratio = p.amplitude / p.dgamma;
+    const long whole = std::llround(ratio);
+    if (whole >= 1 && std::abs(ratio - double(whole)) <= 1e-9 * ratio) {
+      for (long k = 1; k <= whole; ++k) v.push_back(S(k) * dg);
+      for (long k = whole - 1; k >= -whole; --k) v.push_back(S(k) * dg);
+      for (long k = -whole + 1; k <= 0; ++k) v.push_back(S(k) * dg);
+      return v;
+    }
+    auto leg = [&](S from, S to) {
+      const S sign = to > from ? S(1) : S(-1);
+      for (long k = 1;; ++k) {
+        const S g = from + sign * S(k) * dg;
+        if (sign * (to - g) <= dg * S(1e-9)) break;
+        v.push_back(g);
+      }
+      v.push_back(to);
+    };
+    leg(0, a);
+    leg(a, -a);
+    leg(-a, 0);
+    return v;
+  }();
   long step = 0;
   for (long c = 1; c <= p.cycles; ++c) {
     const typename Scene::positions_type start = x;
     bool failed = false;
-    for (long j = 1; j <= 4 * quarter; ++j) {
-      auto rec = aqs_step(scene, x, minimizer, conv, target(j), ensemble);
+    for (const S g : path) {
+      auto rec = aqs_step(scene, x, minimizer, conv, gamma0 + g, ensemble);
       rec.step = ++step;
       detail::accumulate(out, rec, p.stress_threshold);
       if constexpr (!is_null_observer_v<Observer>) observer(rec, scene, x);
