@@ -42,13 +42,10 @@ struct runtime_convergence {
   bool balanced = false;
   double ftol = 1e-14;
   double fraction = 0.995;
-  double pressure_tolerance = 0;  ///< > 0: also |P - P*| / P* below it
   double balance_threshold() const noexcept { return ftol; }
   template <class O>
   bool operator()(const O& o) const {
-    const bool forces = balanced ? jampack::balanced_fraction_above{ftol, fraction}(o)
-                                 : jampack::max_force_below{ftol}(o);
-    return forces && (pressure_tolerance <= 0 || jampack::pressure_within{pressure_tolerance}(o));
+    return balanced ? jampack::balanced_fraction_above{ftol, fraction}(o) : jampack::max_force_below{ftol}(o);
   }
 };
 

@@ -49,8 +49,7 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
   auto scene = tools::scene_from<Dim, S, Pot>(record, S(vm["skin"].as<double>()));
   auto x = positions_of<Dim>(record);
   scene.check(x);
-  auto conv = tools::convergence_from(vm);
-  if constexpr (at_pressure) conv.pressure_tolerance = vm["ptol"].as<double>();
+  const auto conv = tools::convergence_from(vm);  // the ensemble adds its pressure criterion
   std::vector<double> g_series, phi_series, p_series, s_series, mu_series;
   const double dgamma = vm["dgamma"].as<double>();
   const double amplitude = vm.count("cyclic-amplitude") ? vm["cyclic-amplitude"].as<double>() : 0.0;
@@ -209,7 +208,7 @@ int main(int argc, char** argv) {
     return tools::dispatch(tools::start_dimension(vm), vm["precision"].as<std::string>(), vm["potential"].as<std::string>(),
                            [&]<int Dim, class S, class Pot>() {
                              if (ensemble == "pressure")
-                               return shear<Dim, S, Pot>(vm, constant_pressure<S>{S(vm["pressure"].as<double>())});
+                               return shear<Dim, S, Pot>(vm, constant_pressure<S>{S(vm["pressure"].as<double>()), vm["ptol"].as<double>()});
                              return shear<Dim, S, Pot>(vm, constant_volume{});
                            });
   });

@@ -41,7 +41,7 @@ aqs_record<Scene::dim, typename Scene::scalar_type> aqs_step(Scene& scene, typen
   aqs_record<Scene::dim, typename Scene::scalar_type> rec;
   affine_shear(scene.box(), x, gamma - scene.box().strain());
   auto objective = ensemble.objective(scene, x);
-  rec.relaxation = minimizer.minimize(objective, conv);
+  rec.relaxation = minimizer.minimize(objective, ensemble.convergence(conv));
   rec.gamma = scene.box().strain();
   rec.observed = measure(scene, x);
   return rec;
@@ -54,7 +54,7 @@ aqs_record<Scene::dim, typename Scene::scalar_type> relax(Scene& scene, typename
                                                           const Ensemble& ensemble = {}) {
   aqs_record<Scene::dim, typename Scene::scalar_type> rec;
   auto objective = ensemble.objective(scene, x);
-  rec.relaxation = minimizer.minimize(objective, conv);
+  rec.relaxation = minimizer.minimize(objective, ensemble.convergence(conv));
   rec.gamma = [&] {
     if constexpr (ShearableBoundary<typename Scene::boundary_type>) return scene.box().strain();
     else return typename Scene::scalar_type(0);
@@ -108,7 +108,8 @@ inline void check_aqs(const aqs_parameters& p) {
 
 }  // namespace detail
 
-/// Uniform shear from the current strain gamma_0 to gamma_0 + gamma_max in steps of dgamma.
+/// Uniform shear from the current strain gamma_0 to gamma_0 + gamma_max in steps of dgamma (a
+/// shorter last step when gamma_max is not a whole number of steps).
 /// The observer is called as observer(record, scene, x) after every step.
 template <class Scene, class Minimizer, class Conv, class Ensemble = constant_volume, class Observer = null_observer>
 aqs_result<Scene::dim, typename Scene::scalar_type> aqs_shear(Scene& scene, typename Scene::positions_type& x,
@@ -119,9 +120,15 @@ aqs_result<Scene::dim, typename Scene::scalar_type> aqs_shear(Scene& scene, type
   detail::check_aqs(p);
   aqs_result<Scene::dim, S> out;
   const S gamma0 = scene.box().strain();
-  const auto n = static_cast<long>(std::llround(p.gamma_max / p.dgamma));
+  // k dgamma for k = 1..n; if gamma_max is not a whole number of steps, one shorter last step
+  // lands on it, so the strain asked for is the strain reached
+  const double ratio = p.gamma_max / p.dgamma;
+  const auto whole = static_cast<long>(std::floor(ratio + 1e-9));
+  const bool partial = ratio - double(whole) > 1e-9 * std::max(1.0, ratio);
+  const long n = whole + (partial ? 1 : 0);
   for (long k = 1; k <= n; ++k) {
-    auto rec = aqs_step(scene, x, minimizer, conv, gamma0 + S(k) * S(p.dgamma), ensemble);
+    const S target = k <= whole ? gamma0 + S(k) * S(p.dgamma) : gamma0 + S(p.gamma_max);
+    auto rec = aqs_step(scene, x, minimizer, conv, target, ensemble);
     rec.step = k;
     detail::accumulate(out, rec, p.stress_threshold);
     if constexpr (!is_null_observer_v<Observer>) observer(rec, scene, x);
