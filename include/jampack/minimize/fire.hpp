@@ -49,39 +49,63 @@ class fire {
     using std::sqrt;
     minimize_result<S> res;
     auto q = obj.state();
-    flat_vector_t<S> v = flat_vector_t<S>::Zero(q.size()), f_old(q.size()), step(q.size());
+    const Eigen::Index n = q.size();
+    flat_vector_t<S> v = flat_vector_t<S>::Zero(n), f_old(n), step(n);
     S dt = S(m_p.dt), alpha = S(m_p.alpha_start);
+    S keep_v = 1, add_f = 0;  // mixing v <- keep_v v + add_f F, applied with the next move
     int n_pos = 0;
     res.value = obj.evaluate();
+    S fmax = detail::max_component(obj.forces());
     detail::progress_monitor<S> progress(m_p.stall_window);
     for (long it = 0;; ++it) {
-      res.max_force = detail::max_component(obj.particle_forces());  // full measures once, at the end
       res.iterations = it;
-      if (!isfinite(res.value) || !isfinite(res.max_force)) { res.status = minimize_status::non_finite; break; }
+      if (!isfinite(res.value) || !isfinite(fmax)) { res.status = minimize_status::non_finite; break; }
       if (conv(obj)) { res.status = minimize_status::converged; break; }
       if (it >= m_p.max_iterations) { res.status = minimize_status::iteration_limit; break; }
-      if (!progress.update(it, res.max_force, res.value, obj.value_rounding())) { res.status = minimize_status::stalled; break; }
-      // MD: velocity Verlet, x += dt v + dt^2/2 F, then v += dt/2 (F_old + F)
-      const auto f = obj.forces();
-      step = dt * v + (dt * dt / 2) * f;
-      limit_step(step);
-      f_old = f;
-      q += step;
+      if (!progress.update(it, fmax, res.value, obj.value_rounding())) { res.status = minimize_status::stalled; break; }
+      // mixing, then the velocity-Verlet move x += dt v + dt^2/2 F, in one pass
+      {
+        const S* f = obj.forces().data();
+        S* vp = v.data();
+        S* fo = f_old.data();
+        S* xp = q.data();
+        const S half_dt2 = dt * dt / 2;
+        if (m_p.max_step > 0) {
+          for (Eigen::Index k = 0; k < n; ++k) {
+            vp[k] = keep_v * vp[k] + add_f * f[k];
+            step[k] = dt * vp[k] + half_dt2 * f[k];
+            fo[k] = f[k];
+          }
+          limit_step(step);
+          q += step;
+        } else {
+          for (Eigen::Index k = 0; k < n; ++k) {
+            const S vk = keep_v * vp[k] + add_f * f[k];
+            vp[k] = vk;
+            fo[k] = f[k];
+            xp[k] += dt * vk + half_dt2 * f[k];
+          }
+        }
+      }
       res.value = obj.evaluate();
+      // second half kick v += dt/2 (F_old + F), then the sums P = F.v, |F|^2, |v|^2 and max |F_k|
+      // (Eigen's vectorized reductions: a fused scalar loop serializes on its accumulators)
       v += (dt / 2) * (f_old + obj.forces());
-      // FIRE: mixing and the adaptive time step
       const auto fn = obj.forces();
-      const S p = fn.dot(v);
+      const S p = fn.dot(v), ff = fn.squaredNorm(), vv = v.squaredNorm();
+      fmax = detail::max_component(fn);
+      // FIRE: mixing coefficients and the adaptive time step
       if (p > 0) {
-        const S fnorm = fn.norm();
-        if (fnorm > 0) v = (1 - alpha) * v + (alpha * v.norm() / fnorm) * fn;
+        keep_v = 1 - alpha;
+        add_f = ff > 0 ? alpha * sqrt(vv / ff) : S(0);
         if (n_pos > m_p.n_min) {
           dt = std::min(dt * S(m_p.f_inc), S(m_p.dt_max));
           alpha *= S(m_p.f_alpha);
         }
         ++n_pos;
       } else {
-        v.setZero();
+        keep_v = 0;
+        add_f = 0;
         dt *= S(m_p.f_dec);
         alpha = S(m_p.alpha_start);
         n_pos = 0;

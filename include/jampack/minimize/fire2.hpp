@@ -44,23 +44,31 @@ class fire2 {
   template <Objective O, class Conv>
   minimize_result<typename O::scalar_type> minimize(O& obj, const Conv& conv) {
     using S = typename O::scalar_type;
+    using std::abs;
     using std::isfinite;
+    using std::sqrt;
     minimize_result<S> res;
     auto q = obj.state();
-    flat_vector_t<S> v = flat_vector_t<S>::Zero(q.size()), step(q.size());
+    const Eigen::Index n = q.size();
+    flat_vector_t<S> v = flat_vector_t<S>::Zero(n), step(n);
     S dt = S(m_p.dt), alpha = S(m_p.alpha_start);
     long n_pos = 0, n_neg = 0;
     res.value = obj.evaluate();
     detail::progress_monitor<S> progress(m_p.stall_window);
     for (long it = 0;; ++it) {
-      res.max_force = detail::max_component(obj.particle_forces());  // full measures once, at the end
+      // P = F.v, |F|^2, |v|^2, max |F_k| (Eigen's vectorized reductions)
+      const auto fv = obj.forces();
+      const S* f = fv.data();
+      S* vp = v.data();
+      S* xp = q.data();
+      S p = fv.dot(v), ff = fv.squaredNorm(), vv = v.squaredNorm();
+      const S fmax = detail::max_component(fv);
       res.iterations = it;
-      if (!isfinite(res.value) || !isfinite(res.max_force)) { res.status = minimize_status::non_finite; break; }
+      if (!isfinite(res.value) || !isfinite(fmax)) { res.status = minimize_status::non_finite; break; }
       if (conv(obj)) { res.status = minimize_status::converged; break; }
       if (it >= m_p.max_iterations) { res.status = minimize_status::iteration_limit; break; }
-      if (!progress.update(it, res.max_force, res.value, obj.value_rounding())) { res.status = minimize_status::stalled; break; }
-      const auto f = obj.forces();
-      const S p = f.dot(v);
+      if (!progress.update(it, fmax, res.value, obj.value_rounding())) { res.status = minimize_status::stalled; break; }
+      S back = 0;  // uphill: x -= dt v / 2 (with the reduced dt), v = 0
       if (p > 0) {
         ++n_pos;
         n_neg = 0;
@@ -75,18 +83,32 @@ class fire2 {
           if (dt * S(m_p.f_dec) >= S(m_p.dt_min)) dt *= S(m_p.f_dec);
           alpha = S(m_p.alpha_start);
         }
-        q -= (dt / 2) * v;  // half a step back to correct the overshoot
-        v.setZero();
+        back = dt / 2;
+        p = 0;
+        vv = 0;
       }
-      v += dt * f;
-      const S fnorm = f.norm();
-      if (fnorm > 0) v = (1 - alpha) * v + (alpha * v.norm() / fnorm) * f;
-      step = dt * v;
-      if (m_p.max_step > 0 && step.size()) {
+      // semi-implicit Euler v += dt F, mixing v <- (1 - alpha) v + alpha |v| F/|F|, x += dt v;
+      // |v + dt F|^2 follows from the sums above, so all of it is one more pass
+      const S keep_v = back > 0 ? S(0) : S(1);
+      const S kicked = sqrt(std::max(S(0), keep_v * vv + 2 * dt * p + dt * dt * ff));
+      const S mix_f = ff > 0 ? alpha * kicked / sqrt(ff) : S(0);
+      const S c_v = (1 - alpha) * keep_v, c_f = (1 - alpha) * dt + mix_f;
+      if (m_p.max_step > 0) {
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const S vk = c_v * vp[k] + c_f * f[k];
+          step[k] = dt * vk - back * vp[k];
+          vp[k] = vk;
+        }
         const S big = step.cwiseAbs().maxCoeff();
         if (big > S(m_p.max_step)) step *= S(m_p.max_step) / big;
+        q += step;
+      } else {
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const S vk = c_v * vp[k] + c_f * f[k];
+          xp[k] += dt * vk - back * vp[k];
+          vp[k] = vk;
+        }
       }
-      q += step;
       res.value = obj.evaluate();
     }
     measure_residual(obj, conv, res);
