@@ -13,11 +13,14 @@
 // The label names the loop that ran: avx512, avx2 or scalar (packed kernel), or generic.
 //
 //   cmake -S . -B build -DJAMPACK_NATIVE=ON && cmake --build build --target benchmarks
-//   build/bin/bench_forces --benchmark_filter=relaxed
+//   build/bin/bench_forces --benchmark_filter=relaxed --benchmark_repetitions=5
+//       --benchmark_report_aggregates_only=true       (one line; see the _min rows)
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <ctime>
+#include <vector>
 
 #include "support/packings.hpp"
 
@@ -128,6 +131,10 @@ void BM_fire_steps(benchmark::State& state) {
 
 constexpr int skin_default = 100;  // 0.1 in thousandths
 
+// With --benchmark_repetitions, also report the fastest repetition: on a shared machine the
+// other jobs only ever add time.
+double fastest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
 void sizes_relaxed(benchmark::internal::Benchmark* b) {
   for (long n : {1000L, 2000L, 8000L, 64000L, 216000L, 1000000L}) b->Args({n, skin_default});
 }
@@ -136,21 +143,21 @@ void sizes_random(benchmark::internal::Benchmark* b) {
 }
 
 // the headline: packed kernel on relaxed packings, N = 1e3 .. 1e6
-BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing)->Name("relaxed/verlet/double")->Apply(sizes_relaxed);
-BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, random_packing_kind)->Name("random/verlet/double")->Apply(sizes_random);
+BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing)->Name("relaxed/verlet/double")->Apply(sizes_relaxed)->ComputeStatistics("min", fastest);
+BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, random_packing_kind)->Name("random/verlet/double")->Apply(sizes_random)->ComputeStatistics("min", fastest);
 // what the packed kernel buys: the generic loop on the same lists
-BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing, true)->Name("relaxed/verlet/double/generic")->Args({2000, skin_default})->Args({1000000, skin_default});
-BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, random_packing_kind, true)->Name("random/verlet/double/generic")->Args({2000, skin_default})->Args({1000000, skin_default});
+BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing, true)->Name("relaxed/verlet/double/generic")->Args({2000, skin_default})->Args({1000000, skin_default})->ComputeStatistics("min", fastest);
+BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, random_packing_kind, true)->Name("random/verlet/double/generic")->Args({2000, skin_default})->Args({1000000, skin_default})->ComputeStatistics("min", fastest);
 // double against long double (the generic loop: long double has no packed kernel)
-BENCHMARK_TEMPLATE(BM_evaluate, long double, verlet_list<3, long double>, relaxed_packing)->Name("relaxed/verlet/long_double")->Args({2000, skin_default});
-BENCHMARK_TEMPLATE(BM_evaluate, long double, verlet_list<3, long double>, random_packing_kind)->Name("random/verlet/long_double")->Args({2000, skin_default});
+BENCHMARK_TEMPLATE(BM_evaluate, long double, verlet_list<3, long double>, relaxed_packing)->Name("relaxed/verlet/long_double")->Args({2000, skin_default})->ComputeStatistics("min", fastest);
+BENCHMARK_TEMPLATE(BM_evaluate, long double, verlet_list<3, long double>, random_packing_kind)->Name("random/verlet/long_double")->Args({2000, skin_default})->ComputeStatistics("min", fastest);
 // neighbor policies: all pairs, cell list rebuilt every evaluation, Verlet list
-BENCHMARK_TEMPLATE(BM_evaluate, double, cell_list<3>, relaxed_packing)->Name("relaxed/cell_list/double")->Args({2000, 0});
-BENCHMARK_TEMPLATE(BM_evaluate, double, all_pairs, relaxed_packing)->Name("relaxed/all_pairs/double")->Args({2000, 0});
+BENCHMARK_TEMPLATE(BM_evaluate, double, cell_list<3>, relaxed_packing)->Name("relaxed/cell_list/double")->Args({2000, 0})->ComputeStatistics("min", fastest);
+BENCHMARK_TEMPLATE(BM_evaluate, double, all_pairs, relaxed_packing)->Name("relaxed/all_pairs/double")->Args({2000, 0})->ComputeStatistics("min", fastest);
 // skin: list length against rebuild frequency
-BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing)->Name("relaxed/verlet/double/skin")->Args({2000, 0})->Args({2000, 25})->Args({2000, 50})->Args({2000, 200})->Args({2000, 300});
-BENCHMARK_TEMPLATE(BM_verlet_rebuild, relaxed_packing)->Name("relaxed/verlet_rebuild")->Args({2000, 0})->Args({2000, 50})->Args({2000, skin_default})->Args({2000, 200})->Args({1000000, skin_default});
-BENCHMARK(BM_fire_steps)->Name("fire_steps/skin")->Arg(0)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(300)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing)->Name("relaxed/verlet/double/skin")->Args({2000, 0})->Args({2000, 25})->Args({2000, 50})->Args({2000, 200})->Args({2000, 300})->ComputeStatistics("min", fastest);
+BENCHMARK_TEMPLATE(BM_verlet_rebuild, relaxed_packing)->Name("relaxed/verlet_rebuild")->Args({2000, 0})->Args({2000, 50})->Args({2000, skin_default})->Args({2000, 200})->Args({1000000, skin_default})->ComputeStatistics("min", fastest);
+BENCHMARK(BM_fire_steps)->Name("fire_steps/skin")->Arg(0)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(300)->Iterations(3)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
 
 }  // namespace
 

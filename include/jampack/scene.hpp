@@ -37,6 +37,12 @@ struct evaluation {
 
 namespace detail {
 
+#if defined(JAMPACK_PACKED_SCALAR)
+inline constexpr bool packed_scalar_enabled = true;
+#else
+inline constexpr bool packed_scalar_enabled = false;
+#endif
+
 /// Sums of one packed pass: energy, then the virial's upper triangle row by row.
 struct packed_totals {
   double sums[7] = {};
@@ -263,11 +269,14 @@ class scene {
   }
 
   /// Whether `compute` runs the packed kernel (double, a batched potential, at most two size
-  /// classes and a packable neighbor list) rather than the generic loop over
-  /// `for_each_interacting_pair`.
+  /// classes, a packable neighbor list, and SIMD lanes at compile time: AVX2 + FMA or AVX-512)
+  /// rather than the generic loop over `for_each_interacting_pair`. Without SIMD the one-lane
+  /// packed kernel computes the generic loop's very bits but about 15% slower (it copies the
+  /// positions and evaluates every listed pair), so it only runs where JAMPACK_PACKED_SCALAR is
+  /// defined: to exercise the packed layout in a build without SIMD (docs/performance.md).
   static constexpr bool packed_kernel =
       std::is_same_v<scalar_type, double> && BatchedPairPotential<Potential> && ClassedDispersity<Sizes> &&
-      PackedNeighborPolicy<Neighbors, Box>;
+      PackedNeighborPolicy<Neighbors, Box> && (detail::native_lanes::width > 1 || detail::packed_scalar_enabled);
   /// The lanes the packed kernel runs on: avx512, avx2 or scalar (core/simd.hpp).
   static constexpr const char* kernel_name() noexcept {
     if constexpr (packed_kernel) return detail::native_lanes::name();
