@@ -13,7 +13,7 @@ endif()
 option(JAMPACK_BUILD_TESTS "Build the doctest suite" ${JAMPACK_TOP_LEVEL})
 option(JAMPACK_BUILD_EXAMPLES "Build the example programs" ${JAMPACK_TOP_LEVEL})
 option(JAMPACK_BUILD_BENCHMARKS "Build the Google Benchmark programs (target: benchmarks)" ${JAMPACK_TOP_LEVEL})
-option(JAMPACK_NATIVE "Compile examples and benchmarks with -march=native" OFF)
+option(JAMPACK_NATIVE "Compile examples, benchmarks and the native test target with -march=native (the SIMD force kernel)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -30,6 +30,18 @@ target_link_libraries(jampack INTERFACE Eigen3::Eigen Boost::headers Threads::Th
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(JAMPACK_WARNINGS -Wall -Wextra -Wpedantic)
+# -march=native for the programs, benchmarks and the native tests. GCC 12's AVX-512 intrinsics
+# pass _mm512_undefined_pd() as the merge operand of unmasked forms, which -Wmaybe-uninitialized
+# reports at every inlined use (a false positive, gone in GCC 13). core/simd.hpp silences it for
+# jampack's lanes; Eigen's AVX-512 packets, inlined through max |f| in the minimizers, still
+# trigger it.
+set(JAMPACK_NATIVE_FLAGS)
+if(JAMPACK_NATIVE)
+  set(JAMPACK_NATIVE_FLAGS -march=native)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    list(APPEND JAMPACK_NATIVE_FLAGS -Wno-maybe-uninitialized)
+  endif()
+endif()
 
 # ---- install and package export: find_package(jampack CONFIG REQUIRED) ----
 include(CMakePackageConfigHelpers)

@@ -3,17 +3,7 @@
 find_package(benchmark REQUIRED)
 add_custom_target(benchmarks)
 
-set(JAMPACK_BENCH_FLAGS -O3 -DNDEBUG)
-if(JAMPACK_NATIVE)
-  list(APPEND JAMPACK_BENCH_FLAGS -march=native)
-  # GCC 12's AVX-512 intrinsics pass _mm512_undefined_pd() as the merge operand of unmasked
-  # forms, which -Wmaybe-uninitialized reports at every inlined use (a false positive, gone in
-  # GCC 13). core/simd.hpp silences it for jampack's lanes; Eigen's AVX-512 packets, inlined
-  # through the minimizers' max |f| (minimize/convergence.hpp), still trigger it.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    list(APPEND JAMPACK_BENCH_FLAGS -Wno-maybe-uninitialized)
-  endif()
-endif()
+set(JAMPACK_BENCH_FLAGS -O3 -DNDEBUG ${JAMPACK_NATIVE_FLAGS})
 
 function(jampack_add_benchmark name src)
   add_executable(${name} EXCLUDE_FROM_ALL ${src})

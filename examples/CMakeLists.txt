@@ -1,10 +1,7 @@
 # Example programs. The tools in tools/ are the command-line programs of jampack
 # (jampack-generate, jampack-measure, ...); the numbered folders are short examples for the docs.
 
-set(JAMPACK_EXAMPLE_FLAGS -O3 -DNDEBUG)
-if(JAMPACK_NATIVE)
-  list(APPEND JAMPACK_EXAMPLE_FLAGS -march=native)
-endif()
+set(JAMPACK_EXAMPLE_FLAGS -O3 -DNDEBUG ${JAMPACK_NATIVE_FLAGS})
 
 function(jampack_add_program name src)
   add_executable(${name} ${src})

@@ -19,30 +19,32 @@ using namespace jampack;
 template <int Dim, class S, class Pot>
 int trace(const tools::po::variables_map& vm) {
   auto record = read_configuration<S>(vm["input"].as<std::string>());
-  auto scene = tools::scene_from<Dim, S, Pot>(record);
-  auto x = positions_of<Dim>(record);
-  scene.check(x);
-  affine_shear(scene.box(), x, S(vm["dgamma"].as<double>()));
-  std::ofstream out(vm["csv"].as<std::string>());
-  out.precision(17);
-  out << "minimizer,precision,evaluation,wall_s,max_force,value\n";
-  const auto conv = tools::convergence_from(vm);
-  return tools::with_minimizer(vm, [&](auto& minimizer) {
-    const auto t0 = std::chrono::steady_clock::now();
-    long k = 0;
-    auto obj = traced(energy_objective(scene, x), [&](const auto& inner, S value) {
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      out << minimizer.name() << "," << scalar_name<S>() << "," << ++k << "," << t << ","
-          << double(inner.particle_forces().cwiseAbs().maxCoeff()) << "," << double(value) << "\n";
+  return tools::with_scene<Dim, S, Pot>(record, S(0.1), [&](auto scene) -> int {
+    auto x = positions_of<Dim>(record);
+    scene.check(x);
+    affine_shear(scene.box(), x, S(vm["dgamma"].as<double>()));
+    std::ofstream out(vm["csv"].as<std::string>());
+    out.precision(17);
+    out << "minimizer,precision,evaluation,wall_s,max_force,value\n";
+    const auto conv = tools::convergence_from(vm);
+    return tools::with_minimizer(vm, [&](auto& minimizer) {
+      const auto t0 = std::chrono::steady_clock::now();
+      long k = 0;
+      auto obj = traced(energy_objective(scene, x), [&](const auto& inner, S value) {
+        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        out << minimizer.name() << "," << scalar_name<S>() << "," << ++k << "," << t << ","
+            << double(inner.particle_forces().cwiseAbs().maxCoeff()) << "," << double(value) << "\n";
+      });
+      const auto r = minimizer.minimize(obj, conv);
+      tools::summary("minimizer", minimizer.name());
+      tools::summary("precision", scalar_name<S>());
+      tools::summary("kernel", scene.kernel_name());
+      tools::summary("status", to_string(r.status));
+      tools::summary("force_evals", r.force_evaluations);
+      tools::summary("max_force", r.max_force);
+      tools::summary("wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      return 0;
     });
-    const auto r = minimizer.minimize(obj, conv);
-    tools::summary("minimizer", minimizer.name());
-    tools::summary("precision", scalar_name<S>());
-    tools::summary("status", to_string(r.status));
-    tools::summary("force_evals", r.force_evaluations);
-    tools::summary("max_force", r.max_force);
-    tools::summary("wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    return 0;
   });
 }
 

@@ -97,6 +97,20 @@ program_scene<Dim, S, Pot> scene_from(const jampack::configuration_record<S>& r,
                                     jampack::verlet_list<Dim, S>(skin));
 }
 
+/// Calls body(scene) with the program scene for a record: two size classes (the packed kernel)
+/// when its diameters take at most two values and the packed kernel can run for S and Pot, else
+/// per-particle diameters. Both compute the same physics; scene.kernel_name() says which loop.
+template <int Dim, class S, class Pot, class Body>
+decltype(auto) with_scene(const jampack::configuration_record<S>& r, S skin, Body&& body) {
+  using classed = jampack::scene<Pot, jampack::bidisperse<S>, jampack::lees_edwards_box<Dim, S>,
+                                 jampack::verlet_list<Dim, S>>;
+  if constexpr (classed::packed_kernel) {
+    if (auto sizes = jampack::two_class_sizes_of(r))
+      return body(classed(Pot{}, std::move(*sizes), jampack::box_of<Dim>(r), jampack::verlet_list<Dim, S>(skin)));
+  }
+  return body(scene_from<Dim, S, Pot>(r, skin));
+}
+
 /// Name of component (a, b) of a stress tensor, e.g. stress_xz.
 inline std::string stress_key(int a, int b) {
   const char axis[] = {'x', 'y', 'z'};

@@ -55,83 +55,84 @@ sample_outcome run_sample(const tools::po::variables_map& vm, int k, Minimizer m
     local.insert({"seed", tools::po::variable_value(seed, false)});
     record = tools::start_record<S>(local);
   }
-  auto scene = tools::scene_from<Dim, S, Pot>(record, S(vm["skin"].as<double>()));
-  auto x = positions_of<Dim>(record);
-  scene.check(x);
-  jamming_parameters jp;
-  jp.dphi_min = vm["dphi-min"].as<double>();
-  jp.dphi_start = vm["dphi-start"].as<double>();
-  jp.jammed_energy = vm["jammed-energy"].as<double>();
-  jp.final_cycle = vm["final-cycle"].as<bool>();
-  jamming_result<S> jr;
-  if (vm["prepare"].as<std::string>() == "hard-spheres") {
-    preparation_parameters pp;
-    pp.search = jp;
-    pp.sweeps = vm["mc-sweeps"].as<long>();
-    pp.quench_phi = vm["quench-phi"].as<double>();
-    const auto r = prepare_at_jamming(scene, x, minimizer, conv, pp, seed);
-    out.mc_acceptance = r.mc.acceptance();
-    jr = r.jamming;
-  } else {
-    if (!vm.count("input")) rapid_quench(scene, x, minimizer, conv, S(vm["phi"].as<double>()));
-    jr = jamming_search(scene, x, minimizer, conv, jp);
-  }
-  out.phi_J = double(jr.phi_j);
-  out.phi_unjammed = double(jr.phi_unjammed);
-  out.phi_jammed = double(jr.phi_jammed);
-  out.minimizations = jr.minimizations;
-  out.force_evals = jr.force_evaluations;
-  out.failed = jr.failed_minimizations;
-  out.status = to_string(jr.status);
-  if (jr.status == jamming_status::converged && vm.count("anneal-phi")) {
-    annealing_parameters ap;
-    ap.phi = vm["anneal-phi"].as<double>();
-    ap.amplitude = vm["anneal-amplitude"].as<double>();
-    ap.dgamma = vm["anneal-dgamma"].as<double>();
-    ap.max_cycles = vm["anneal-cycles"].as<long>();
-    ap.search = jp;
-    if (ap.phi > out.phi_J) {
-      auto a = anneal_by_cyclic_shear(scene, x, minimizer, conv, ap);
-      if (vm.count("output-annealed")) {
-        auto y = x;
-        wrap_into_box(scene.box(), y);
-        write_configuration(indexed_path(vm["output-annealed"].as<std::string>(), k, vm["samples"].as<int>()),
-                            make_record(scene.box(), scene.dispersity(), y));
-      }
-      a.jamming = jamming_search(scene, x, minimizer, conv, ap.search);
-      out.phi_j_annealed = double(a.jamming.phi_j);
-      out.anneal_cycles = a.cycles;
-      out.absorbing_cycle = a.absorbing_cycle;
-      out.anneal_unjammed = a.unjammed;
-      out.force_evals += a.force_evaluations + a.jamming.force_evaluations;
-      out.minimizations += a.jamming.minimizations;
-      out.failed += a.jamming.failed_minimizations;
-      if (a.jamming.status != jamming_status::converged) out.status = to_string(a.jamming.status);
+  return tools::with_scene<Dim, S, Pot>(record, S(vm["skin"].as<double>()), [&](auto scene) -> sample_outcome {
+    auto x = positions_of<Dim>(record);
+    scene.check(x);
+    jamming_parameters jp;
+    jp.dphi_min = vm["dphi-min"].as<double>();
+    jp.dphi_start = vm["dphi-start"].as<double>();
+    jp.jammed_energy = vm["jammed-energy"].as<double>();
+    jp.final_cycle = vm["final-cycle"].as<bool>();
+    jamming_result<S> jr;
+    if (vm["prepare"].as<std::string>() == "hard-spheres") {
+      preparation_parameters pp;
+      pp.search = jp;
+      pp.sweeps = vm["mc-sweeps"].as<long>();
+      pp.quench_phi = vm["quench-phi"].as<double>();
+      const auto r = prepare_at_jamming(scene, x, minimizer, conv, pp, seed);
+      out.mc_acceptance = r.mc.acceptance();
+      jr = r.jamming;
     } else {
-      out.status = "anneal_phi_below_phi_J";
+      if (!vm.count("input")) rapid_quench(scene, x, minimizer, conv, S(vm["phi"].as<double>()));
+      jr = jamming_search(scene, x, minimizer, conv, jp);
     }
-  }
-  if (vm.count("eos-to") && out.status == "converged") {
-    std::ostringstream rows;
-    rows.precision(17);
-    const S phi_start = packing_fraction(scene, x);
-    const auto recs = isotropic_compression(scene, x, minimizer, conv, S(vm["eos-to"].as<double>()), vm["eos-step"].as<double>());
-    for (const auto& r : recs) {
-      out.force_evals += r.relaxation.force_evaluations;
-      rows << k << "," << double(r.observed.phi) << "," << double(r.observed.phi / phi_start - 1) << "," << double(r.observed.pressure)
-           << "," << double(r.observed.energy_per_particle) << "," << r.observed.contacts.z << "," << r.observed.contacts.z_nr
-           << "," << double(r.relaxation.max_force) << "," << to_string(r.relaxation.status) << "\n";
-      if (!r.relaxation.converged()) out.status = "eos_not_converged";
+    out.phi_J = double(jr.phi_j);
+    out.phi_unjammed = double(jr.phi_unjammed);
+    out.phi_jammed = double(jr.phi_jammed);
+    out.minimizations = jr.minimizations;
+    out.force_evals = jr.force_evaluations;
+    out.failed = jr.failed_minimizations;
+    out.status = to_string(jr.status);
+    if (jr.status == jamming_status::converged && vm.count("anneal-phi")) {
+      annealing_parameters ap;
+      ap.phi = vm["anneal-phi"].as<double>();
+      ap.amplitude = vm["anneal-amplitude"].as<double>();
+      ap.dgamma = vm["anneal-dgamma"].as<double>();
+      ap.max_cycles = vm["anneal-cycles"].as<long>();
+      ap.search = jp;
+      if (ap.phi > out.phi_J) {
+        auto a = anneal_by_cyclic_shear(scene, x, minimizer, conv, ap);
+        if (vm.count("output-annealed")) {
+          auto y = x;
+          wrap_into_box(scene.box(), y);
+          write_configuration(indexed_path(vm["output-annealed"].as<std::string>(), k, vm["samples"].as<int>()),
+                              make_record(scene.box(), scene.dispersity(), y));
+        }
+        a.jamming = jamming_search(scene, x, minimizer, conv, ap.search);
+        out.phi_j_annealed = double(a.jamming.phi_j);
+        out.anneal_cycles = a.cycles;
+        out.absorbing_cycle = a.absorbing_cycle;
+        out.anneal_unjammed = a.unjammed;
+        out.force_evals += a.force_evaluations + a.jamming.force_evaluations;
+        out.minimizations += a.jamming.minimizations;
+        out.failed += a.jamming.failed_minimizations;
+        if (a.jamming.status != jamming_status::converged) out.status = to_string(a.jamming.status);
+      } else {
+        out.status = "anneal_phi_below_phi_J";
+      }
     }
-    out.eos_rows = rows.str();
-  }
-  if (vm.count("output")) {
-    wrap_into_box(scene.box(), x);
-    write_configuration(indexed_path(vm["output"].as<std::string>(), k, vm["samples"].as<int>()),
-                        make_record(scene.box(), scene.dispersity(), x));
-  }
-  out.wall_s = clock.elapsed();
-  return out;
+    if (vm.count("eos-to") && out.status == "converged") {
+      std::ostringstream rows;
+      rows.precision(17);
+      const S phi_start = packing_fraction(scene, x);
+      const auto recs = isotropic_compression(scene, x, minimizer, conv, S(vm["eos-to"].as<double>()), vm["eos-step"].as<double>());
+      for (const auto& r : recs) {
+        out.force_evals += r.relaxation.force_evaluations;
+        rows << k << "," << double(r.observed.phi) << "," << double(r.observed.phi / phi_start - 1) << "," << double(r.observed.pressure)
+             << "," << double(r.observed.energy_per_particle) << "," << r.observed.contacts.z << "," << r.observed.contacts.z_nr
+             << "," << double(r.relaxation.max_force) << "," << to_string(r.relaxation.status) << "\n";
+        if (!r.relaxation.converged()) out.status = "eos_not_converged";
+      }
+      out.eos_rows = rows.str();
+    }
+    if (vm.count("output")) {
+      wrap_into_box(scene.box(), x);
+      write_configuration(indexed_path(vm["output"].as<std::string>(), k, vm["samples"].as<int>()),
+                          make_record(scene.box(), scene.dispersity(), x));
+    }
+    out.wall_s = clock.elapsed();
+    return out;
+  });
 }
 
 template <int Dim, class S, class Pot>

@@ -46,119 +46,121 @@ template <int Dim, class S, class Pot, class Ensemble>
 int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
   constexpr bool at_pressure = !std::is_same_v<Ensemble, constant_volume>;
   auto record = tools::start_record<S>(vm);
-  auto scene = tools::scene_from<Dim, S, Pot>(record, S(vm["skin"].as<double>()));
-  auto x = positions_of<Dim>(record);
-  scene.check(x);
-  const auto conv = tools::convergence_from(vm);  // the ensemble adds its pressure criterion
-  std::vector<double> g_series, phi_series, p_series, s_series, mu_series;
-  const double dgamma = vm["dgamma"].as<double>();
-  const double amplitude = vm.count("cyclic-amplitude") ? vm["cyclic-amplitude"].as<double>() : 0.0;
-  const long cycles = vm["cycles"].as<long>();
-  tools::csv_file csv;
-  if (vm.count("csv")) {
-    csv = tools::csv_file(vm["csv"].as<std::string>());
-    csv_header<Dim, S>(csv.stream());
-  }
-  tools::progress_line progress;
-  return tools::with_minimizer(vm, [&](auto& minimizer) {
-    auto first = relax(scene, x, minimizer, conv, ensemble);
-    if (csv.active()) csv_row(csv.stream(), first, progress.elapsed());
-    const S phi_initial = first.observed.phi;
-    aqs_result<Dim, S> out;
-    auto observer = [&](const aqs_record<Dim, S>& r, const auto&, const auto&) {
-      if (csv.active()) csv_row(csv.stream(), r, progress.elapsed());
-      g_series.push_back(double(r.gamma));
-      phi_series.push_back(double(r.observed.phi));
-      p_series.push_back(double(r.observed.pressure));
-      s_series.push_back(double(r.observed.shear_stress));
-      mu_series.push_back(double(r.observed.mu));
-      progress.maybe([&](double t) {
-        std::fprintf(stderr, "[jampack-shear %.0fs] step %ld gamma %.6g sigma %.4g P %.4g Z_NR %.3f evals %ld %s\n", t,
-                     r.step, double(r.gamma), double(r.observed.shear_stress), double(r.observed.pressure),
-                     r.observed.contacts.z_nr, r.relaxation.force_evaluations, to_string(r.relaxation.status));
-      });
-    };
-    if (first.relaxation.converged()) {
+  return tools::with_scene<Dim, S, Pot>(record, S(vm["skin"].as<double>()), [&](auto scene) -> int {
+    auto x = positions_of<Dim>(record);
+    scene.check(x);
+    const auto conv = tools::convergence_from(vm);  // the ensemble adds its pressure criterion
+    std::vector<double> g_series, phi_series, p_series, s_series, mu_series;
+    const double dgamma = vm["dgamma"].as<double>();
+    const double amplitude = vm.count("cyclic-amplitude") ? vm["cyclic-amplitude"].as<double>() : 0.0;
+    const long cycles = vm["cycles"].as<long>();
+    tools::csv_file csv;
+    if (vm.count("csv")) {
+      csv = tools::csv_file(vm["csv"].as<std::string>());
+      csv_header<Dim, S>(csv.stream());
+    }
+    tools::progress_line progress;
+    return tools::with_minimizer(vm, [&](auto& minimizer) {
+      auto first = relax(scene, x, minimizer, conv, ensemble);
+      if (csv.active()) csv_row(csv.stream(), first, progress.elapsed());
+      const S phi_initial = first.observed.phi;
+      aqs_result<Dim, S> out;
+      auto observer = [&](const aqs_record<Dim, S>& r, const auto&, const auto&) {
+        if (csv.active()) csv_row(csv.stream(), r, progress.elapsed());
+        g_series.push_back(double(r.gamma));
+        phi_series.push_back(double(r.observed.phi));
+        p_series.push_back(double(r.observed.pressure));
+        s_series.push_back(double(r.observed.shear_stress));
+        mu_series.push_back(double(r.observed.mu));
+        progress.maybe([&](double t) {
+          std::fprintf(stderr, "[jampack-shear %.0fs] step %ld gamma %.6g sigma %.4g P %.4g Z_NR %.3f evals %ld %s\n", t,
+                       r.step, double(r.gamma), double(r.observed.shear_stress), double(r.observed.pressure),
+                       r.observed.contacts.z_nr, r.relaxation.force_evaluations, to_string(r.relaxation.status));
+        });
+      };
+      if (first.relaxation.converged()) {
+        if (amplitude > 0) {
+          cyclic_parameters p;
+          p.dgamma = dgamma;
+          p.amplitude = amplitude;
+          p.cycles = cycles;
+          p.return_tolerance = vm["return-tolerance"].as<double>();
+          p.stress_threshold = vm["stress-threshold"].as<double>();
+          p.stop_when_absorbed = vm["stop-when-absorbed"].as<bool>();
+          out = cyclic_shear(scene, x, minimizer, conv, p, ensemble, observer);
+        } else {
+          aqs_parameters p;
+          p.dgamma = dgamma;
+          p.gamma_max = vm["gamma-max"].as<double>();
+          p.stress_threshold = vm["stress-threshold"].as<double>();
+          out = aqs_shear(scene, x, minimizer, conv, p, ensemble, observer);
+        }
+      }
+      if (out.steps == 0) out.last = first;
+      out.force_evaluations += first.relaxation.force_evaluations;
+      out.max_force = std::max(out.max_force, first.relaxation.max_force);
+      if (!first.relaxation.converged()) out.status = first.relaxation.status;
+      csv.finish();
+      if (vm.count("output")) {
+        wrap_into_box(scene.box(), x);
+        write_configuration(vm["output"].as<std::string>(), make_record(scene.box(), scene.dispersity(), x));
+      }
+      const auto& s = out.last.observed;
+      tools::summary("N", particle_count(x));
+      tools::summary("minimizer", minimizer.name());
+      tools::summary("precision", scalar_name<S>());
+      tools::summary("kernel", scene.kernel_name());
+      tools::summary("phi_initial", phi_initial);
+      tools::summary("ensemble", Ensemble::name());
+      tools::summary("gamma", out.last.gamma);
+      tools::summary("phi", s.phi);
+      if constexpr (at_pressure) {
+        tools::summary("dilation", phi_initial - s.phi);
+        tools::summary("pressure_error", out.last.relaxation.pressure_error);
+      }
+      tools::summary("energy_per_particle", s.energy_per_particle);
+      tools::summary("pressure", s.pressure);
+      tools::summary(Dim == 3 ? "sigma_xz" : "sigma_xy", s.shear_stress);
+      tools::summary("mu", s.mu);
+      tools::summary("Z", s.contacts.z);
+      tools::summary("Z_NR", s.contacts.z_nr);
+      using std::isnan;
+      if (!at_pressure && !isnan(out.gamma_stress)) tools::summary("gamma_j", out.gamma_stress);
+      if (!isnan(out.gamma_isostatic)) tools::summary("gamma_isostatic", out.gamma_isostatic);
       if (amplitude > 0) {
-        cyclic_parameters p;
-        p.dgamma = dgamma;
-        p.amplitude = amplitude;
-        p.cycles = cycles;
-        p.return_tolerance = vm["return-tolerance"].as<double>();
-        p.stress_threshold = vm["stress-threshold"].as<double>();
-        p.stop_when_absorbed = vm["stop-when-absorbed"].as<bool>();
-        out = cyclic_shear(scene, x, minimizer, conv, p, ensemble, observer);
-      } else {
-        aqs_parameters p;
-        p.dgamma = dgamma;
-        p.gamma_max = vm["gamma-max"].as<double>();
-        p.stress_threshold = vm["stress-threshold"].as<double>();
-        out = aqs_shear(scene, x, minimizer, conv, p, ensemble, observer);
+        tools::summary("cycles", out.cycles);
+        tools::summary("absorbing_cycle", out.absorbing_cycle);
+        tools::summary("last_cycle_displacement", out.last_cycle_displacement);
       }
-    }
-    if (out.steps == 0) out.last = first;
-    out.force_evaluations += first.relaxation.force_evaluations;
-    out.max_force = std::max(out.max_force, first.relaxation.max_force);
-    if (!first.relaxation.converged()) out.status = first.relaxation.status;
-    csv.finish();
-    if (vm.count("output")) {
-      wrap_into_box(scene.box(), x);
-      write_configuration(vm["output"].as<std::string>(), make_record(scene.box(), scene.dispersity(), x));
-    }
-    const auto& s = out.last.observed;
-    tools::summary("N", particle_count(x));
-    tools::summary("minimizer", minimizer.name());
-    tools::summary("precision", scalar_name<S>());
-    tools::summary("phi_initial", phi_initial);
-    tools::summary("ensemble", Ensemble::name());
-    tools::summary("gamma", out.last.gamma);
-    tools::summary("phi", s.phi);
-    if constexpr (at_pressure) {
-      tools::summary("dilation", phi_initial - s.phi);
-      tools::summary("pressure_error", out.last.relaxation.pressure_error);
-    }
-    tools::summary("energy_per_particle", s.energy_per_particle);
-    tools::summary("pressure", s.pressure);
-    tools::summary(Dim == 3 ? "sigma_xz" : "sigma_xy", s.shear_stress);
-    tools::summary("mu", s.mu);
-    tools::summary("Z", s.contacts.z);
-    tools::summary("Z_NR", s.contacts.z_nr);
-    using std::isnan;
-    if (!at_pressure && !isnan(out.gamma_stress)) tools::summary("gamma_j", out.gamma_stress);
-    if (!isnan(out.gamma_isostatic)) tools::summary("gamma_isostatic", out.gamma_isostatic);
-    if (amplitude > 0) {
-      tools::summary("cycles", out.cycles);
-      tools::summary("absorbing_cycle", out.absorbing_cycle);
-      tools::summary("last_cycle_displacement", out.last_cycle_displacement);
-    }
-    if (amplitude == 0 && g_series.size() >= 10) {
-      const double from = vm.count("steady-from") ? vm["steady-from"].as<double>()
-                                                  : g_series.front() + (g_series.back() - g_series.front()) * 2 / 3;
-      const auto ss = steady_state(g_series, phi_series, p_series, s_series, mu_series, from);
-      tools::summary("stress_peak_gamma", ss.stress_peak.gamma);
-      tools::summary("stress_peak", ss.stress_peak.value);
-      tools::summary("mu_peak_gamma", ss.mu_peak.gamma);
-      tools::summary("mu_peak", ss.mu_peak.value);
-      tools::summary("steady_from", from);
-      tools::summary("steady_state", ss.reached() ? "reached" : "not_reached");
-      if (ss.reached()) {
-        const char* sk = Dim == 3 ? "sigma_xz_s" : "sigma_xy_s";
-        tools::summary("phi_s", ss.phi.mean);
-        tools::summary("phi_s_sem", ss.phi.sem);
-        tools::summary("pressure_s", ss.pressure.mean);
-        tools::summary("pressure_s_sem", ss.pressure.sem);
-        tools::summary(sk, ss.shear_stress.mean);
-        tools::summary(std::string(sk) + "_sem", ss.shear_stress.sem);
-        tools::summary("mu_s", ss.mu.mean);
-        tools::summary("mu_s_sem", ss.mu.sem);
+      if (amplitude == 0 && g_series.size() >= 10) {
+        const double from = vm.count("steady-from") ? vm["steady-from"].as<double>()
+                                                    : g_series.front() + (g_series.back() - g_series.front()) * 2 / 3;
+        const auto ss = steady_state(g_series, phi_series, p_series, s_series, mu_series, from);
+        tools::summary("stress_peak_gamma", ss.stress_peak.gamma);
+        tools::summary("stress_peak", ss.stress_peak.value);
+        tools::summary("mu_peak_gamma", ss.mu_peak.gamma);
+        tools::summary("mu_peak", ss.mu_peak.value);
+        tools::summary("steady_from", from);
+        tools::summary("steady_state", ss.reached() ? "reached" : "not_reached");
+        if (ss.reached()) {
+          const char* sk = Dim == 3 ? "sigma_xz_s" : "sigma_xy_s";
+          tools::summary("phi_s", ss.phi.mean);
+          tools::summary("phi_s_sem", ss.phi.sem);
+          tools::summary("pressure_s", ss.pressure.mean);
+          tools::summary("pressure_s_sem", ss.pressure.sem);
+          tools::summary(sk, ss.shear_stress.mean);
+          tools::summary(std::string(sk) + "_sem", ss.shear_stress.sem);
+          tools::summary("mu_s", ss.mu.mean);
+          tools::summary("mu_s_sem", ss.mu.sem);
+        }
       }
-    }
-    tools::summary("steps", out.steps);
-    tools::summary("force_evals", out.force_evaluations);
-    tools::summary("max_force", out.max_force);
-    tools::summary("wall_s", progress.elapsed());
-    tools::summary("status", to_string(out.status));
-    return out.status == minimize_status::converged ? tools::exit_ok : tools::exit_failed;
+      tools::summary("steps", out.steps);
+      tools::summary("force_evals", out.force_evaluations);
+      tools::summary("max_force", out.max_force);
+      tools::summary("wall_s", progress.elapsed());
+      tools::summary("status", to_string(out.status));
+      return out.status == minimize_status::converged ? tools::exit_ok : tools::exit_failed;
+    });
   });
 }
 

@@ -239,6 +239,7 @@ struct lanes_avx2 {
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 // --------------------------------------------------------------------------------------------
 /// Eight lanes of AVX-512.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "../boundary/lees_edwards_box.hpp"
 #include "../core/error.hpp"
 #include "../core/vector.hpp"
+#include "../dispersity/bidisperse.hpp"
 #include "../dispersity/polydisperse.hpp"
 
 namespace jampack {
@@ -88,6 +90,22 @@ positions_t<Dim, S> positions_of(const configuration_record<S>& r) {
 template <class S>
 polydisperse<S> sizes_of(const configuration_record<S>& r) {
   return polydisperse<S>(r.diameters);
+}
+
+/// The record's sizes as two classes, when its diameters take at most two distinct values
+/// (bitwise): the same diameters and pair diameters as sizes_of(r), but in the form the packed
+/// force kernel runs on (scene::packed_kernel). Empty for three or more distinct diameters.
+template <class S>
+std::optional<bidisperse<S>> two_class_sizes_of(const configuration_record<S>& r) {
+  if (r.diameters.empty()) return std::nullopt;
+  const S lo = *std::min_element(r.diameters.begin(), r.diameters.end());
+  const S hi = *std::max_element(r.diameters.begin(), r.diameters.end());
+  std::vector<std::uint8_t> types(r.diameters.size());
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    if (r.diameters[i] != lo && r.diameters[i] != hi) return std::nullopt;
+    types[i] = r.diameters[i] == lo ? 0 : 1;
+  }
+  return bidisperse<S>(std::move(types), lo, hi);
 }
 
 }  // namespace jampack
