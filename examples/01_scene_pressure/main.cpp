@@ -1,4 +1,4 @@
-// Compose a scene and print its pressure: the ten-line example of docs/README.md.
+// Compose a scene, relax it and print its pressure: the ten-line example of README.md.
 //[ scene_pressure
 #include <jampack/jampack.hpp>
 #include <iostream>
@@ -7,7 +7,8 @@ int main() {
   using namespace jampack;
   auto p = random_packing<lees_edwards_box<3>>(bidisperse<>(1000), 1000, 0.70, /*seed=*/1);
   scene s(harmonic<>{}, p.sizes, p.box, verlet_list<3>(/*skin=*/0.1));
-  const auto e = s.energy_and_virial(p.x);
-  std::cout << "pressure: " << pressure(e, s.box().volume()) << "\n";
+  conjugate_gradient cg;
+  relax(s, p.x, cg, max_force_below{1e-14});
+  std::cout << "pressure: " << pressure(s.energy_and_virial(p.x), s.box().volume()) << "\n";
 }
 //]

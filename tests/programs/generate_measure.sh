@@ -18,6 +18,16 @@ check "trace" "$(awk '/^stress_(xx|yy|zz):/ {s += $2} /^pressure:/ {p = $2} END 
 "$BIN/jampack-measure" --input p.data --precision long-double --potential hertzian > mh.txt || { echo "measure long double failed"; exit 1; }
 check "hertzian pressure" "$(value_of pressure mh.txt)" "v > 0"
 
+# A BD file gets two size classes (the packed kernel where the build has SIMD lanes); long double
+# always runs the generic loop: the same energy and pressure to round-off.
+echo "kernel: $(value_of kernel m.txt)"
+"$BIN/jampack-measure" --input p.data --precision long-double > ml.txt || { echo "measure long double failed"; exit 1; }
+[ "$(value_of kernel ml.txt)" = generic ] && echo "ok: long double runs the generic loop" || { echo "FAIL: long double kernel"; failures=$((failures + 1)); }
+for key in pressure energy stress_xz; do
+  check "$key double vs long double (relative)" \
+    "$(awk -v a="$(value_of $key m.txt)" -v b="$(value_of $key ml.txt)" 'BEGIN { d = (a - b) / (b < 0 ? -b : b); print d < 0 ? -d : d }')" "v < 1e-11"
+done
+
 # 2D polydisperse, extended XYZ
 "$BIN/jampack-generate" --dim 2 --sizes pd --N 300 --phi 0.85 --seed 4 --output q.xyz > /dev/null || { echo "generate 2D failed"; exit 1; }
 "$BIN/jampack-measure" --input q.xyz > q.txt || { echo "measure 2D failed"; exit 1; }
