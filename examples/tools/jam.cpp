@@ -26,6 +26,7 @@ struct sample_outcome {
   bool anneal_unjammed = false;
   double mc_acceptance = NAN;
   long minimizations = 0, force_evals = 0, failed = 0;
+  std::string first_failure;  // "status at phi ... max_force ..." of the first failed minimization
   std::string status = "converged";
   double wall_s = 0;
   std::string eos_rows;
@@ -82,6 +83,13 @@ sample_outcome run_sample(const tools::po::variables_map& vm, int k, Minimizer m
     out.minimizations = jr.minimizations;
     out.force_evals = jr.force_evaluations;
     out.failed = jr.failed_minimizations;
+    if (jr.failed_minimizations) {
+      std::ostringstream why;
+      why.precision(10);
+      why << to_string(jr.first_failure) << " at phi " << double(jr.first_failure_phi) << " with max_force "
+          << double(jr.first_failure_max_force);
+      out.first_failure = why.str();
+    }
     out.status = to_string(jr.status);
     if (jr.status == jamming_status::converged && vm.count("anneal-phi")) {
       annealing_parameters ap;
@@ -201,6 +209,10 @@ int jam(const tools::po::variables_map& vm) {
       annealed.push_back(r.phi_j_annealed);
     }
     tools::summary(p + "minimizations", r.minimizations);
+    if (r.failed) {
+      tools::summary(p + "failed_minimizations", r.failed);
+      if (!r.first_failure.empty()) tools::summary(p + "first_failure", r.first_failure);
+    }
     tools::summary(p + "wall_s", r.wall_s);
     tools::summary(p + "status", r.status);
     if (!std::isnan(r.phi_J)) phis.push_back(r.phi_J);

@@ -29,7 +29,7 @@ struct fire_parameters {
   double f_alpha = 0.99;
   double max_step = 0;
   long max_iterations = 1000000;
-  long stall_window = 20000;  ///< iterations without halving the max force before `stalled`
+  long stall_window = 200000;  ///< iterations without a 1% fall of the max force (or a fall of the value beyond its rounding) before `stalled`
 };
 
 /// FIRE with velocity-Verlet MD steps (unit masses): after each MD step, with P = F . v,

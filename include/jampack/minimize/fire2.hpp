@@ -28,7 +28,7 @@ struct fire2_parameters {
   bool initial_delay = true;
   double max_step = 0;
   long max_iterations = 1000000;
-  long stall_window = 20000;
+  long stall_window = 200000;  ///< as FIRE: marginal packings need long windows
 };
 
 /// FIRE 2.0: semi-implicit Euler steps (v += dt F, mixing, x += dt v); dt and alpha adapt only

@@ -51,6 +51,10 @@ struct jamming_result {
   long minimizations = 0;
   long force_evaluations = 0;
   long failed_minimizations = 0;
+  /// The first minimization that did not converge: why, at which phi, with which max force.
+  minimize_status first_failure = minimize_status::converged;
+  S first_failure_phi = std::numeric_limits<S>::quiet_NaN();
+  S first_failure_max_force = std::numeric_limits<S>::quiet_NaN();
 };
 
 namespace detail {
@@ -90,7 +94,11 @@ jamming_result<typename Scene::scalar_type> jamming_search(Scene& scene, typenam
     auto rec = rapid_quench(scene, x, minimizer, conv, target);
     ++out.minimizations;
     out.force_evaluations += rec.relaxation.force_evaluations;
-    if (!rec.relaxation.converged()) ++out.failed_minimizations;
+    if (!rec.relaxation.converged() && out.failed_minimizations++ == 0) {
+      out.first_failure = rec.relaxation.status;
+      out.first_failure_phi = target;
+      out.first_failure_max_force = rec.relaxation.max_force;
+    }
     jammed = rec.relaxation.value / n > S(threshold);
     if (jammed) out.energy_per_particle_jammed = rec.relaxation.value / n;
     phi = target;
