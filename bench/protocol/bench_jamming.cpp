@@ -1,0 +1,44 @@
+// Wall time and force evaluations of one jamming-density search (the SI protocol: dphi 5e-4
+// halving below dphi_min = 1e-6, jammed when E/N > 1e-16, final cycle) on a 3D BD harmonic
+// packing from a random start quenched to phi = 0.60, per minimizer, max force below 1e-14.
+// One search per benchmark run (Iterations(1)): N = 500 takes about a minute, N = 2000 several.
+//   build/bin/bench_jamming --benchmark_filter=/500
+//   build/bin/bench_jamming --benchmark_filter=/2000       (long)
+
+#include <benchmark/benchmark.h>
+#include <jampack/jampack.hpp>
+
+namespace {
+
+using namespace jampack;
+using scene_t = scene<harmonic<>, bidisperse<>, lees_edwards_box<3>, verlet_list<3>>;
+
+template <class Minimizer>
+void BM_jamming_search(benchmark::State& state) {
+  const auto n = static_cast<index_type>(state.range(0));
+  jamming_result<double> r;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto p = random_packing<lees_edwards_box<3>>(bidisperse<>(n), n, 0.60, 1);
+    scene_t s(harmonic<>{}, p.sizes, p.box, verlet_list<3>(0.1));
+    Minimizer m;
+    const max_force_below conv{1e-14};
+    rapid_quench(s, p.x, m, conv, 0.60);
+    state.ResumeTiming();
+    r = jamming_search(s, p.x, m, conv, jamming_parameters{});
+  }
+  state.counters["phi_J"] = r.phi_j;
+  state.counters["minimizations"] = double(r.minimizations);
+  state.counters["force_evals"] = double(r.force_evaluations);
+  state.counters["failed_minimizations"] = double(r.failed_minimizations);
+  state.counters["converged"] = r.status == jamming_status::converged ? 1 : 0;
+  state.SetLabel(scene_t::kernel_name());
+}
+
+BENCHMARK_TEMPLATE(BM_jamming_search, fire)->Arg(500)->Arg(2000)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_TEMPLATE(BM_jamming_search, fire2)->Arg(500)->Arg(2000)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_TEMPLATE(BM_jamming_search, conjugate_gradient)->Arg(500)->Arg(2000)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

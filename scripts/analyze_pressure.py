@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""Tables and fits of the constant-pressure validation (scripts/validate_pressure.sh).
+
+usage: analyze_pressure.py [out/validation] [plot.png]
+
+Reads cp_<label>_<P>.txt summaries (and .csv series) and prints markdown: one row per run
+(phi_initial, phi_s, dilation phi_initial - phi_s, sigma_xz_s, mu_s, steps, wall time), then the
+fits of the paper, over the runs that reached a steady state:
+  mu_s = mu_0 - c P^beta           (least squares; beta on a fine grid, mu_0 and c linear)
+  P_s  = P_0 (phi_s / phi_c - 1)   (linear least squares in phi_s)
+Pressures in epsilon / D_small^3; multiply by 1.728 for the paper's epsilon / <D>^3 (BD).
+Uses Debian's numpy and matplotlib (/usr/bin/python3).
+"""
+import glob
+import os
+import sys
+
+import numpy as np
+
+
+def summary(path):
+    out = {}
+    with open(path) as f:
+        for line in f:
+            if ": " in line:
+                k, v = line.rstrip("\n").split(": ", 1)
+                out[k] = v
+    return out
+
+
+def runs(folder):
+    rows = []
+    for path in sorted(glob.glob(os.path.join(folder, "cp_*.txt"))):
+        name = os.path.basename(path)[3:-4]
+        label, p = name.rsplit("_", 1)
+        s = summary(path)
+        if "status" not in s:
+            continue
+        rows.append((label, float(p), s, path[:-4] + ".csv"))
+    return rows
+
+
+def fnum(s, key, fmt="%.5f"):
+    return fmt % float(s[key]) if key in s else "-"
+
+
+def fit_mu(p, mu):
+    best = None
+    for beta in np.linspace(0.05, 1.5, 2901):
+        a = np.vstack([np.ones_like(p), -p**beta]).T
+        coef, *_ = np.linalg.lstsq(a, mu, rcond=None)
+        r = np.sum((a @ coef - mu) ** 2)
+        if best is None or r < best[0]:
+            best = (r, coef[0], coef[1], beta)
+    return best
+
+
+def main(folder, png):
+    rows = runs(folder)
+    print("| packing | P | phi_initial | phi_s | dilation | sigma_xz_s | mu_s | steps | force evals | wall s | status |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    steady = []
+    for label, p, s, _ in sorted(rows, key=lambda r: (r[0], -r[1])):
+        reached = s.get("steady_state") == "reached"
+        dil = float(s["phi_initial"]) - float(s["phi_s"]) if reached else float("nan")
+        print(f"| {label} | {p:g} | {fnum(s, 'phi_initial')} | {fnum(s, 'phi_s')} +- {fnum(s, 'phi_s_sem', '%.1g')} | "
+              f"{dil:.5f} | {fnum(s, 'sigma_xz_s', '%.3g')} | {fnum(s, 'mu_s', '%.4f')} +- {fnum(s, 'mu_s_sem', '%.1g')} | "
+              f"{s.get('steps', '-')} | {s.get('force_evals', '-')} | {fnum(s, 'wall_s', '%.0f')} | {s['status']} |")
+        if reached:
+            steady.append((label, p, float(s["phi_s"]), float(s["pressure_s"]), float(s["mu_s"])))
+    if len(steady) >= 3:
+        p = np.array([r[3] for r in steady])
+        mu = np.array([r[4] for r in steady])
+        phi = np.array([r[2] for r in steady])
+        r, mu0, c, beta = fit_mu(p, mu)
+        print(f"\nmu_s = mu_0 - c P^beta over {len(steady)} runs: mu_0 = {mu0:.4f}, c = {c:.4f}, beta = {beta:.3f} "
+              f"(rms residual {np.sqrt(r / len(p)):.2g}; paper BD: mu_0 = 0.113, beta = 0.453)")
+        a, b = np.polyfit(phi, p, 1)
+        print(f"P_s = P_0 (phi_s / phi_c - 1): phi_c = {-b / a:.4f}, P_0 = {-b:.4f} (x1.728 = {-1.728 * b:.4f} in "
+              f"epsilon/<D>^3; paper BD: P_0 = 0.261, phi_c = 0.647)")
+    if png and rows:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+        for label, p, s, csv in rows:
+            if not os.path.exists(csv):
+                continue
+            d = np.genfromtxt(csv, delimiter=",", names=True, dtype=None, encoding=None)
+            a1.plot(d["gamma"], d["phi"], lw=1, label=f"{label} P={p:g}")
+            a2.plot(d["gamma"], d["shear_stress"] / p, lw=1)
+        a1.set_xlabel(r"$\gamma$")
+        a1.set_ylabel(r"$\phi$")
+        a1.legend(fontsize=6)
+        a2.set_xlabel(r"$\gamma$")
+        a2.set_ylabel(r"$\sigma_{xz}/P$")
+        fig.tight_layout()
+        fig.savefig(png, dpi=120)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "out/validation", sys.argv[2] if len(sys.argv) > 2 else None)
