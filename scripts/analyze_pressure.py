@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Tables and fits of the constant-pressure validation (scripts/validate_pressure.sh).
 
-usage: analyze_pressure.py [out/validation] [plot.png]
+usage: analyze_pressure.py [out/validation] [plot.png]   (PLOT_LABELS="a b" limits the plot)
 
 Reads cp_<label>_<P>.txt summaries (and .csv series) and prints markdown: one row per run
 (phi_initial, phi_s, dilation phi_initial - phi_s, sigma_xz_s, mu_s, steps, wall time), then the
@@ -40,6 +40,24 @@ def runs(folder):
     return rows
 
 
+def window(csv, start=0.3, blocks=5):
+    """Mean, 5-block standard error and fitted drift across the window of each series, as
+    observables/steady_state.hpp computes them."""
+    d = np.genfromtxt(csv, delimiter=",", names=True, dtype=None, encoding=None)
+    g = d["gamma"]
+    keep = g >= start
+    out = {}
+    for key in ("phi", "pressure", "shear_stress", "mu"):
+        y = d[key][keep]
+        gg = g[keep]
+        m = y.mean()
+        b = np.array([c.mean() for c in np.array_split(y, blocks)])
+        sem = np.sqrt(np.sum((b - m) ** 2) / (blocks - 1) / blocks)
+        slope = np.polyfit(gg, y, 1)[0] if len(gg) > 1 else 0.0
+        out[key] = (m, sem, slope * (gg[-1] - gg[0]))
+    return out
+
+
 def fnum(s, key, fmt="%.5f"):
     return fmt % float(s[key]) if key in s else "-"
 
@@ -57,27 +75,37 @@ def fit_mu(p, mu):
 
 def main(folder, png):
     rows = runs(folder)
-    print("| packing | P | phi_initial | phi_s | dilation | sigma_xz_s | mu_s | steps | force evals | wall s | status |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| packing | P | phi_initial | phi_s (window mean +- sem) | drift of phi | dilation phi_initial - phi_s | "
+          "sigma_xz_s | mu_s | peak mu (at gamma) | steady (program) | steps | wall s | status |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     steady = []
-    for label, p, s, _ in sorted(rows, key=lambda r: (r[0], -r[1])):
-        reached = s.get("steady_state") == "reached"
-        dil = float(s["phi_initial"]) - float(s["phi_s"]) if reached else float("nan")
-        print(f"| {label} | {p:g} | {fnum(s, 'phi_initial')} | {fnum(s, 'phi_s')} +- {fnum(s, 'phi_s_sem', '%.1g')} | "
-              f"{dil:.5f} | {fnum(s, 'sigma_xz_s', '%.3g')} | {fnum(s, 'mu_s', '%.4f')} +- {fnum(s, 'mu_s_sem', '%.1g')} | "
-              f"{s.get('steps', '-')} | {s.get('force_evals', '-')} | {fnum(s, 'wall_s', '%.0f')} | {s['status']} |")
-        if reached:
-            steady.append((label, p, float(s["phi_s"]), float(s["pressure_s"]), float(s["mu_s"])))
-    if len(steady) >= 3:
-        p = np.array([r[3] for r in steady])
-        mu = np.array([r[4] for r in steady])
-        phi = np.array([r[2] for r in steady])
+    for label, p, s, csv in sorted(rows, key=lambda r: (r[0], -r[1])):
+        w = window(csv)
+        phi, sig, mu = w["phi"], w["shear_stress"], w["mu"]
+        dil = float(s["phi_initial"]) - phi[0]
+        print(f"| {label} | {p:g} | {float(s['phi_initial']):.5f} | {phi[0]:.5f} +- {phi[1]:.1g} | {phi[2]:+.1g} | "
+              f"{dil:+.5f} | {sig[0]:.3g} +- {sig[1]:.1g} | {mu[0]:.4f} +- {mu[1]:.1g} | "
+              f"{float(s['mu_peak']):.3f} ({float(s['mu_peak_gamma']):.3f}) | {s.get('steady_state', '-')} | "
+              f"{s.get('steps', '-')} | {float(s['wall_s']):.0f} | {s['status']} |")
+        steady.append((label, p, phi[0], w["pressure"][0], mu[0]))
+    groups = {"all": steady}
+    for r in steady:
+        groups.setdefault(r[0].split("_")[0], []).append(r)
+    for name, runs_ in groups.items():
+        if len(runs_) < 3:
+            continue
+        p = np.array([r[3] for r in runs_])
+        mu = np.array([r[4] for r in runs_])
+        phi = np.array([r[2] for r in runs_])
         r, mu0, c, beta = fit_mu(p, mu)
-        print(f"\nmu_s = mu_0 - c P^beta over {len(steady)} runs: mu_0 = {mu0:.4f}, c = {c:.4f}, beta = {beta:.3f} "
-              f"(rms residual {np.sqrt(r / len(p)):.2g}; paper BD: mu_0 = 0.113, beta = 0.453)")
-        a, b = np.polyfit(phi, p, 1)
-        print(f"P_s = P_0 (phi_s / phi_c - 1): phi_c = {-b / a:.4f}, P_0 = {-b:.4f} (x1.728 = {-1.728 * b:.4f} in "
-              f"epsilon/<D>^3; paper BD: P_0 = 0.261, phi_c = 0.647)")
+        a = np.vstack([np.ones_like(p), -(p * 1.728) ** 0.453]).T
+        (mu0f, cf), *_ = np.linalg.lstsq(a, mu, rcond=None)
+        print(f"\n{name} ({len(runs_)} runs): mu_s = mu_0 - c P^beta: mu_0 = {mu0:.4f}, c = {c:.4f}, beta = {beta:.3f} "
+              f"(rms residual {np.sqrt(r / len(p)):.2g}); with the paper's beta = 0.453 (P in epsilon/<D>^3): "
+              f"mu_0 = {mu0f:.4f}, c = {cf:.3f}. Paper BD: mu_0 = 0.113, beta = 0.453")
+        sl, b = np.polyfit(phi, p, 1)
+        print(f"{name}: P_s = P_0 (phi_s / phi_c - 1): phi_c = {-b / sl:.4f}, P_0 = {-b:.4f} (x1.728 = {-1.728 * b:.4f} in "
+              f"epsilon/<D>^3). Paper BD: P_0 = 0.261, phi_c = 0.647")
     if png and rows:
         import matplotlib
 
@@ -85,8 +113,9 @@ def main(folder, png):
         import matplotlib.pyplot as plt
 
         fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+        only = os.environ.get("PLOT_LABELS", "").split()
         for label, p, s, csv in rows:
-            if not os.path.exists(csv):
+            if not os.path.exists(csv) or (only and label not in only):
                 continue
             d = np.genfromtxt(csv, delimiter=",", names=True, dtype=None, encoding=None)
             a1.plot(d["gamma"], d["phi"], lw=1, label=f"{label} P={p:g}")
