@@ -142,6 +142,16 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
         tools::summary("mu_peak", ss.mu_peak.value);
         tools::summary("steady_from", from);
         tools::summary("steady_state", ss.reached() ? "reached" : "not_reached");
+        // the window itself, reached or not: mean, block standard error, fitted drift across it
+        auto window = [](const std::string& key, const steady_value& v) {
+          tools::summary("window_" + key, v.mean);
+          tools::summary("window_" + key + "_sem", v.sem);
+          tools::summary("window_" + key + "_drift", v.drift);
+        };
+        window("phi", ss.phi);
+        window("pressure", ss.pressure);
+        window(Dim == 3 ? "sigma_xz" : "sigma_xy", ss.shear_stress);
+        window("mu", ss.mu);
         if (ss.reached()) {
           const char* sk = Dim == 3 ? "sigma_xz_s" : "sigma_xy_s";
           tools::summary("phi_s", ss.phi.mean);

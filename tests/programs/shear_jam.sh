@@ -74,6 +74,12 @@ check "constant-pressure CSV rows" "$(($(wc -l < p.csv) - 1))" "v == 6"
 check "constant-pressure CSV P within 1e-4 of P*" \
   "$(awk -F, -v c="$(column_of p.csv pressure)" 'NR > 1 {d = $c / 1e-3 - 1; if (d > 1e-4 || d < -1e-4) bad++} END {print bad + 0}' p.csv)" "v == 0"
 check "constant-pressure phi moved from 0.7" "$(value_of phi p.txt)" "v < 0.69 || v > 0.71"
+# the steady-state window is reported whether or not it passed the drift test: its phi is the
+# mean of the CSV's phi over gamma >= steady_from
+"$SH" --N 64 --phi 0.7 --ensemble pressure --pressure 1e-3 --dgamma 1e-3 --gamma-max 0.012 --csv w.csv > w.txt
+keys_present w.txt steady_state steady_from window_phi window_phi_sem window_phi_drift window_mu window_sigma_xz
+check "window_phi = mean phi over the window" "$(awk -F, -v c="$(column_of w.csv phi)" -v g0="$(value_of steady_from w.txt)" \
+  -v w="$(value_of window_phi w.txt)" 'NR > 1 && $2 >= g0 {s += $c; n++} END {print s / n - w}' w.csv)" "v < 1e-12 && v > -1e-12"
 
 # ---- jamming densities: two 2D samples
 "$JAM" --N 32 --dim 2 --phi 0.8 --samples 2 --threads 2 --dphi-min 1e-5 --final-cycle false > j.txt 2> j.err
