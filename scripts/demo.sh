@@ -4,7 +4,7 @@
 # are unjammed at a density above phi_J; examples/data/README.md), are sheared at constant
 # volume by AQS (FIRE, max force < 1e-14 each step) until they jam near gamma = 0.1. Writes
 # out/demo_shear.csv (one row a strain step), out/demo_final.data and the plot
-# out/demo_shear.png (sigma_xz, P and Z_NR against gamma). About half a minute on one core.
+# out/demo_shear.png (sigma_xz, P and Z_NR against gamma). About 10 s on one core (native build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p out
