@@ -16,16 +16,7 @@ import os
 import sys
 
 import numpy as np
-
-
-def summary(path):
-    out = {}
-    with open(path) as f:
-        for line in f:
-            if ": " in line:
-                k, v = line.rstrip("\n").split(": ", 1)
-                out[k] = v
-    return out
+from jampack_summary import summary
 
 
 def runs(folder):
