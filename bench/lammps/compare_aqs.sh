@@ -14,6 +14,7 @@
 # Prints per-step CPU seconds, force evaluations and the residual reached; LAMMPS' stop reasons.
 # Skips (exit 0) where lmp is not installed.
 set -euo pipefail
+. "$(dirname "$0")/common.sh"
 build=${1:-build}
 n=${2:-2000}
 steps=${3:-20}
@@ -33,31 +34,11 @@ gmax=$(python3 -c "print($steps * 1e-4)")
 lz=$(awk '/zlo zhi/ {print $2 - $1}' "$work/packing.data")
 dxz=$(python3 -c "print(repr(1e-4 * $lz))")
 
-python3 - "$work/harmonic.table" <<'PY'
-import sys
-points = 20000
-with open(sys.argv[1], "w") as out:
-    for name, d in (("BD11", 1.0), ("BD12", 1.2), ("BD22", 1.4)):
-        rlo = 1e-3 * d
-        out.write(f"\n{name}\nN {points} R {rlo!r} {d!r}\n\n")
-        for k in range(points):
-            r = rlo + (d - rlo) * k / (points - 1)
-            delta = 1.0 - r / d
-            out.write(f"{k + 1} {r!r} {0.5 * delta * delta!r} {delta / d!r}\n")
-PY
+write_harmonic_table "$work/harmonic.table"
 
 lammps_run() {  # name min_style extra-fix
   cat > "$work/in.$1" <<IN
-units lj
-atom_style sphere
-boundary p p p
-read_data $work/packing.data
-pair_style table spline 20000
-pair_coeff 1 1 $work/harmonic.table BD11 1.0
-pair_coeff 1 2 $work/harmonic.table BD12 1.2
-pair_coeff 2 2 $work/harmonic.table BD22 1.4
-neighbor 0.1 bin
-neigh_modify delay 0 every 1 check yes
+$(lammps_head "$work/packing.data" "$work/harmonic.table")
 thermo_style custom step pe press pxz fmax
 thermo_modify format float %.17g
 min_style $2

@@ -11,6 +11,7 @@
 # Prints LAMMPS' and jampack's energies and pressures, and the Pair time per evaluation per
 # particle from LAMMPS' timing breakdown. Skips (exit 0) where lmp is not installed.
 set -euo pipefail
+. "$(dirname "$0")/common.sh"
 
 build=${1:-build}
 kind=${2:-relaxed}
@@ -32,32 +33,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$writer" "$kind" "$n" "$work/packing.data" | tee "$work/jampack.txt"
 
-# tables: N points on [rlo, D], energy and force -dV/dr = (1 - r/D)/D
-python3 - "$work/harmonic.table" <<'PY'
-import sys
-points = 20000
-with open(sys.argv[1], "w") as out:
-    out.write("# harmonic V(r) = (1/2)(1 - r/D)^2 for r < D (jampack bench/lammps/run.sh)\n")
-    for name, d in (("BD11", 1.0), ("BD12", 1.2), ("BD22", 1.4)):
-        rlo = 1e-3 * d
-        out.write(f"\n{name}\nN {points} R {rlo!r} {d!r}\n\n")
-        for k in range(points):
-            r = rlo + (d - rlo) * k / (points - 1)
-            delta = 1.0 - r / d
-            out.write(f"{k + 1} {r!r} {0.5 * delta * delta!r} {delta / d!r}\n")
-PY
+# the tabulated pair (common.sh)
+write_harmonic_table "$work/harmonic.table"
 
 cat > "$work/in.pair" <<IN
-units lj
-atom_style sphere
-boundary p p p
-read_data $work/packing.data
-pair_style table spline 20000
-pair_coeff 1 1 $work/harmonic.table BD11 1.0
-pair_coeff 1 2 $work/harmonic.table BD12 1.2
-pair_coeff 2 2 $work/harmonic.table BD22 1.4
-neighbor 0.1 bin
-neigh_modify delay 0 every 1 check yes
+$(lammps_head "$work/packing.data" "$work/harmonic.table")
 thermo_style custom step pe press
 thermo_modify format float %.17g
 thermo $steps
