@@ -106,6 +106,33 @@ inline void check_aqs(const aqs_parameters& p) {
   if (!(p.gamma_max >= 0) || !std::isfinite(p.gamma_max)) throw_invalid("maximum strain is ", p.gamma_max, "; it must be finite and >= 0");
 }
 
+/// Appends the strains of one leg from `from` to `to` (relative to the start) in steps of dg:
+/// exactly k dg (k integer) when the leg is a whole number of steps, as a run of n steps of
+/// dgamma should land on n dgamma; otherwise from + k dg and a shorter last step onto `to`, so
+/// the strain asked for is the strain reached. The one rule of uniform and cyclic shear.
+template <class S>
+void append_leg(std::vector<S>& path, S from, S to, double dgamma) {
+  using std::abs;
+  const S dg = S(dgamma);
+  const double ratio = double(abs(to - from)) / dgamma;
+  if (!(ratio > 0)) return;
+  const long whole = std::llround(ratio);
+  const S sign = to > from ? S(1) : S(-1);
+  if (whole >= 1 && std::abs(ratio - double(whole)) <= 1e-9 * ratio) {
+    const long m0 = std::llround(double(from) / dgamma);
+    const bool on_grid = std::abs(double(from) / dgamma - double(m0)) <= 1e-9 * std::max(1.0, ratio);
+    for (long k = 1; k <= whole; ++k)
+      path.push_back(on_grid ? S(m0 + long(sign) * k) * dg : (k == whole ? to : from + sign * S(k) * dg));
+    return;
+  }
+  for (long k = 1;; ++k) {
+    const S g = from + sign * S(k) * dg;
+    if (sign * (to - g) <= dg * S(1e-9)) break;
+    path.push_back(g);
+  }
+  path.push_back(to);
+}
+
 }  // namespace detail
 
 /// Uniform shear from the current strain gamma_0 to gamma_0 + gamma_max in steps of dgamma (a
@@ -120,14 +147,10 @@ aqs_result<Scene::dim, typename Scene::scalar_type> aqs_shear(Scene& scene, type
   detail::check_aqs(p);
   aqs_result<Scene::dim, S> out;
   const S gamma0 = scene.box().strain();
-  // k dgamma for k = 1..n; if gamma_max is not a whole number of steps, one shorter last step
-  // lands on it, so the strain asked for is the strain reached
-  const double ratio = p.gamma_max / p.dgamma;
-  const auto whole = static_cast<long>(std::floor(ratio + 1e-9));
-  const bool partial = ratio - double(whole) > 1e-9 * std::max(1.0, ratio);
-  const long n = whole + (partial ? 1 : 0);
-  for (long k = 1; k <= n; ++k) {
-    const S target = k <= whole ? gamma0 + S(k) * S(p.dgamma) : gamma0 + S(p.gamma_max);
+  std::vector<S> path;
+  detail::append_leg(path, S(0), S(p.gamma_max), p.dgamma);
+  for (long k = 1; k <= long(path.size()); ++k) {
+    const S target = gamma0 + path[std::size_t(k - 1)];
     auto rec = aqs_step(scene, x, minimizer, conv, target, ensemble);
     rec.step = k;
     detail::accumulate(out, rec, p.stress_threshold);
@@ -164,34 +187,11 @@ aqs_result<Scene::dim, typename Scene::scalar_type> cyclic_shear(Scene& scene, t
   aqs_result<Scene::dim, S> out;
   const S gamma0 = scene.box().strain();
   if (!(p.amplitude > 0)) detail::throw_invalid("cyclic amplitude is ", p.amplitude, "; it must be > 0");
-  // one cycle: 0 -> A -> -A -> 0 in steps of dgamma. When A is a whole number K of steps the
-  // targets are exactly k dgamma (as in aqs_shear); otherwise each leg ends with a shorter step
-  // on its turning point, so the amplitude asked for is the amplitude sheared.
-  const std::vector<S> path = [&] {
-    std::vector<S> v;
-    const S a = S(p.amplitude), dg = S(p.dgamma);
-    const double ratio = p.amplitude / p.dgamma;
-    const long whole = std::llround(ratio);
-    if (whole >= 1 && std::abs(ratio - double(whole)) <= 1e-9 * ratio) {
-      for (long k = 1; k <= whole; ++k) v.push_back(S(k) * dg);
-      for (long k = whole - 1; k >= -whole; --k) v.push_back(S(k) * dg);
-      for (long k = -whole + 1; k <= 0; ++k) v.push_back(S(k) * dg);
-      return v;
-    }
-    auto leg = [&](S from, S to) {
-      const S sign = to > from ? S(1) : S(-1);
-      for (long k = 1;; ++k) {
-        const S g = from + sign * S(k) * dg;
-        if (sign * (to - g) <= dg * S(1e-9)) break;
-        v.push_back(g);
-      }
-      v.push_back(to);
-    };
-    leg(0, a);
-    leg(a, -a);
-    leg(-a, 0);
-    return v;
-  }();
+  // one cycle: 0 -> A -> -A -> 0 in steps of dgamma, each leg landing on its turning point
+  std::vector<S> path;
+  detail::append_leg(path, S(0), S(p.amplitude), p.dgamma);
+  detail::append_leg(path, S(p.amplitude), S(-p.amplitude), p.dgamma);
+  detail::append_leg(path, S(-p.amplitude), S(0), p.dgamma);
   long step = 0;
   for (long c = 1; c <= p.cycles; ++c) {
     const typename Scene::positions_type start = x;
