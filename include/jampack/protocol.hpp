@@ -1,9 +1,11 @@
 #pragma once
 /// \file
-/// Protocols: AQS shear (uniform, cyclic) in any ensemble, compression, jamming search.
+/// Protocols: relaxation, AQS shear (uniform, cyclic) in any ensemble, compression, jamming search.
 #include "protocol/aqs_shear.hpp"
 #include "protocol/compression.hpp"
+#include "protocol/concepts.hpp"
 #include "protocol/hard_sphere_mc.hpp"
 #include "protocol/jamming_search.hpp"
 #include "protocol/preparation.hpp"
+#include "protocol/relax.hpp"
 #include "protocol/ensemble.hpp"

@@ -7,10 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "concepts.hpp"
-#include "convergence.hpp"
-#include "detail/progress.hpp"
-#include "result.hpp"
+#include "driver.hpp"
 
 namespace jampack {
 
@@ -36,74 +33,81 @@ struct cg_parameters {
 /// error (Objective::value_rounding) is refused. When
 /// U = 0 exactly (an unjammed packing) the forces vanish and the run ends converged at once.
 /// A step that cannot move any coordinate (below one ulp) ends the run as `stalled`.
-class conjugate_gradient {
+class conjugate_gradient : public stepping_minimizer<conjugate_gradient> {
  public:
   static constexpr const char* name() noexcept { return "cg"; }
+  static constexpr watched_forces watches = watched_forces::particle;
   conjugate_gradient() = default;
   explicit conjugate_gradient(cg_parameters p) : m_p(p) {}
   const cg_parameters& parameters() const noexcept { return m_p; }
+  driver_limits limits() const noexcept { return {m_p.max_iterations, m_p.stall_window}; }
 
-  template <Objective O, class Conv>
-  minimize_result<typename O::scalar_type> minimize(O& obj, const Conv& conv) {
+  /// One run's state: the search direction, the last accepted step and slope, the restart count.
+  template <Objective O>
+  class stepper {
+   public:
     using S = typename O::scalar_type;
-    using std::abs;
-    using std::isfinite;
-    minimize_result<S> res;
-    auto q = obj.state();
-    const auto n = q.size();
-    flat_vector_t<S> d(n), q0(n), f0(n);
-    res.value = obj.evaluate();
-    d = obj.forces();
-    bool steepest = true;
-    S alpha_prev = 0, slope_prev = 0;
-    long since_restart = 0;
-    detail::progress_monitor<S> progress(m_p.stall_window);
-    for (long it = 0;; ++it) {
-      res.max_force = detail::max_component(obj.particle_forces());  // full measures once, at the end
-      res.iterations = it;
-      if (!isfinite(res.value) || !isfinite(res.max_force)) { res.status = minimize_status::non_finite; break; }
-      if (conv(obj)) { res.status = minimize_status::converged; break; }
-      if (it >= m_p.max_iterations) { res.status = minimize_status::iteration_limit; break; }
-      if (!progress.update(it, res.max_force, res.value, obj.value_rounding())) { res.status = minimize_status::stalled; break; }
-      S slope = -obj.forces().dot(d);  // phi'(0)
+    stepper(const conjugate_gradient& cg, O& obj)
+        : m_cg(cg), m_d(obj.forces()), m_q0(m_d.size()), m_f0(m_d.size()) {}
+
+    /// One line search along d, then the Polak-Ribiere+ update of d (or a restart).
+    step_outcome step(O& obj, S& value) {
+      const cg_parameters& p = m_cg.m_p;
+      auto q = obj.state();
+      S slope = -obj.forces().dot(m_d);  // phi'(0)
       if (!(slope < 0)) {
-        d = obj.forces();
-        steepest = true;
-        slope = -d.squaredNorm();
+        m_d = obj.forces();
+        m_steepest = true;
+        slope = -m_d.squaredNorm();
       }
-      const S dmax = d.cwiseAbs().maxCoeff();
-      S alpha = (steepest || alpha_prev == 0) ? S(m_p.initial_step) / dmax : alpha_prev * slope_prev / slope;
-      alpha = std::min(alpha, S(m_p.max_step) / dmax);
-      q0 = q;
-      f0 = obj.forces();
-      const S phi0 = res.value;
-      const line_outcome ls = line_search(obj, q, q0, d, phi0, slope, alpha, res.value);
-      if (ls == line_outcome::no_motion) { q = q0; res.value = obj.evaluate(); res.status = minimize_status::stalled; break; }
+      const S dmax = m_d.cwiseAbs().maxCoeff();
+      S alpha = (m_steepest || m_alpha_prev == 0) ? S(p.initial_step) / dmax : m_alpha_prev * m_slope_prev / slope;
+      alpha = std::min(alpha, S(p.max_step) / dmax);
+      m_q0 = q;
+      m_f0 = obj.forces();
+      const S phi0 = value;
+      const line_outcome ls = m_cg.line_search(obj, q, m_q0, m_d, phi0, slope, alpha, value);
+      if (ls == line_outcome::no_motion) {
+        q = m_q0;
+        value = obj.evaluate();
+        return step_outcome::stalled;
+      }
       if (ls == line_outcome::failed) {
-        q = q0;
-        res.value = obj.evaluate();
-        if (steepest) { res.status = minimize_status::stalled; break; }
-        d = obj.forces();  // restart along steepest descent
-        steepest = true;
-        alpha_prev = 0;
-        continue;
+        q = m_q0;
+        value = obj.evaluate();
+        if (m_steepest) return step_outcome::stalled;
+        m_d = obj.forces();  // restart along steepest descent
+        m_steepest = true;
+        m_alpha_prev = 0;
+        return step_outcome::moved;
       }
-      alpha_prev = alpha;
-      slope_prev = slope;
+      m_alpha_prev = alpha;
+      m_slope_prev = slope;
       const auto f = obj.forces();
-      const S beta = std::max(S(0), f.dot(f - f0) / f0.squaredNorm());
-      ++since_restart;
-      if (m_p.restart_every > 0 && since_restart >= m_p.restart_every) {
-        d = f;
-        since_restart = 0;
-        steepest = true;
+      const S beta = std::max(S(0), f.dot(f - m_f0) / m_f0.squaredNorm());
+      ++m_since_restart;
+      if (p.restart_every > 0 && m_since_restart >= p.restart_every) {
+        m_d = f;
+        m_since_restart = 0;
+        m_steepest = true;
       } else {
-        d = f + beta * d;
-        steepest = false;
+        m_d = f + beta * m_d;
+        m_steepest = false;
       }
+      return step_outcome::moved;
     }
-    measure_residual(obj, conv, res);
-    return res;
+
+   private:
+    const conjugate_gradient& m_cg;
+    flat_vector_t<S> m_d, m_q0, m_f0;
+    bool m_steepest = true;
+    S m_alpha_prev = 0, m_slope_prev = 0;
+    long m_since_restart = 0;
+  };
+
+  template <Objective O>
+  stepper<O> start(O& obj) const {
+    return stepper<O>(*this, obj);
   }
 
  private:
@@ -164,5 +168,7 @@ class conjugate_gradient {
 
   cg_parameters m_p;
 };
+
+static_assert(Minimizer<conjugate_gradient>);
 
 }  // namespace jampack

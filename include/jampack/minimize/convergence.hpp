@@ -94,6 +94,12 @@ struct all_of<Only> {
 template <class... C>
 all_of(C...) -> all_of<C...>;
 
+static_assert(ConvergencePolicy<max_force_below, detail::objective_archetype<double>>);
+static_assert(ConvergencePolicy<rms_force_below, detail::objective_archetype<double>>);
+static_assert(ConvergencePolicy<balanced_fraction_above, detail::objective_archetype<double>>);
+static_assert(ConvergencePolicy<pressure_within, detail::objective_archetype<double>>);
+static_assert(ConvergencePolicy<all_of<max_force_below, pressure_within>, detail::objective_archetype<double>>);
+
 /// Fill the residual measures of a result from an evaluated objective.
 template <Objective O, class Conv>
 void measure_residual(const O& o, const Conv& conv, minimize_result<typename O::scalar_type>& r) {

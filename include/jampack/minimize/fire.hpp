@@ -6,10 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "concepts.hpp"
-#include "convergence.hpp"
-#include "detail/progress.hpp"
-#include "result.hpp"
+#include "driver.hpp"
 
 namespace jampack {
 
@@ -35,95 +32,94 @@ struct fire_parameters {
 /// FIRE with velocity-Verlet MD steps (unit masses): after each MD step, with P = F . v,
 /// v <- (1 - alpha) v + alpha |v| F/|F|; if P > 0 for more than n_min steps, dt grows by f_inc
 /// (up to dt_max) and alpha shrinks by f_alpha; if P <= 0, v = 0, dt *= f_dec, alpha = alpha_start.
-class fire {
+class fire : public stepping_minimizer<fire> {
  public:
   static constexpr const char* name() noexcept { return "fire"; }
+  static constexpr watched_forces watches = watched_forces::generalized;
   fire() = default;
   explicit fire(fire_parameters p) : m_p(p) {}
   const fire_parameters& parameters() const noexcept { return m_p; }
+  driver_limits limits() const noexcept { return {m_p.max_iterations, m_p.stall_window}; }
 
-  template <Objective O, class Conv>
-  minimize_result<typename O::scalar_type> minimize(O& obj, const Conv& conv) {
+  /// One run's state: velocities, the last forces, the time step and the mixing.
+  template <Objective O>
+  class stepper {
+   public:
     using S = typename O::scalar_type;
-    using std::isfinite;
-    using std::sqrt;
-    minimize_result<S> res;
-    auto q = obj.state();
-    const Eigen::Index n = q.size();
-    flat_vector_t<S> v = flat_vector_t<S>::Zero(n), f_old(n), step(n);
-    S dt = S(m_p.dt), alpha = S(m_p.alpha_start);
-    S keep_v = 1, add_f = 0;  // mixing v <- keep_v v + add_f F, applied with the next move
-    int n_pos = 0;
-    res.value = obj.evaluate();
-    S fmax = detail::max_component(obj.forces());
-    detail::progress_monitor<S> progress(m_p.stall_window);
-    for (long it = 0;; ++it) {
-      res.iterations = it;
-      if (!isfinite(res.value) || !isfinite(fmax)) { res.status = minimize_status::non_finite; break; }
-      if (conv(obj)) { res.status = minimize_status::converged; break; }
-      if (it >= m_p.max_iterations) { res.status = minimize_status::iteration_limit; break; }
-      if (!progress.update(it, fmax, res.value, obj.value_rounding())) { res.status = minimize_status::stalled; break; }
-      // mixing, then the velocity-Verlet move x += dt v + dt^2/2 F, in one pass
+    stepper(const fire_parameters& p, O& obj)
+        : m_p(p), m_v(flat_vector_t<S>::Zero(obj.state().size())), m_f_old(m_v.size()), m_step(m_v.size()),
+          m_dt(S(p.dt)), m_alpha(S(p.alpha_start)) {}
+
+    /// Mixing and the velocity-Verlet move x += dt v + dt^2/2 F in one pass, the evaluation,
+    /// the second half kick v += dt/2 (F_old + F), then FIRE's adaptation of dt and alpha.
+    step_outcome step(O& obj, S& value) {
+      using std::sqrt;
+      auto q = obj.state();
+      const Eigen::Index n = q.size();
       {
         const S* f = obj.forces().data();
-        S* vp = v.data();
-        S* fo = f_old.data();
+        S* vp = m_v.data();
+        S* fo = m_f_old.data();
         S* xp = q.data();
-        const S half_dt2 = dt * dt / 2;
+        const S half_dt2 = m_dt * m_dt / 2;
         if (m_p.max_step > 0) {
           for (Eigen::Index k = 0; k < n; ++k) {
-            vp[k] = keep_v * vp[k] + add_f * f[k];
-            step[k] = dt * vp[k] + half_dt2 * f[k];
+            vp[k] = m_keep_v * vp[k] + m_add_f * f[k];
+            m_step[k] = m_dt * vp[k] + half_dt2 * f[k];
             fo[k] = f[k];
           }
-          limit_step(step);
-          q += step;
+          detail::cap_step(m_step, m_p.max_step);
+          q += m_step;
         } else {
           for (Eigen::Index k = 0; k < n; ++k) {
-            const S vk = keep_v * vp[k] + add_f * f[k];
+            const S vk = m_keep_v * vp[k] + m_add_f * f[k];
             vp[k] = vk;
             fo[k] = f[k];
-            xp[k] += dt * vk + half_dt2 * f[k];
+            xp[k] += m_dt * vk + half_dt2 * f[k];
           }
         }
       }
-      res.value = obj.evaluate();
-      // second half kick v += dt/2 (F_old + F), then the sums P = F.v, |F|^2, |v|^2 and max |F_k|
-      // (Eigen's vectorized reductions: a fused scalar loop serializes on its accumulators)
-      v += (dt / 2) * (f_old + obj.forces());
+      value = obj.evaluate();
+      // P = F.v, |F|^2, |v|^2 by Eigen's vectorized reductions (a fused scalar loop serializes
+      // on its accumulators)
+      m_v += (m_dt / 2) * (m_f_old + obj.forces());
       const auto fn = obj.forces();
-      const S p = fn.dot(v), ff = fn.squaredNorm(), vv = v.squaredNorm();
-      fmax = detail::max_component(fn);
-      // FIRE: mixing coefficients and the adaptive time step
+      const S p = fn.dot(m_v), ff = fn.squaredNorm(), vv = m_v.squaredNorm();
       if (p > 0) {
-        keep_v = 1 - alpha;
-        add_f = ff > 0 ? alpha * sqrt(vv / ff) : S(0);
-        if (n_pos > m_p.n_min) {
-          dt = std::min(dt * S(m_p.f_inc), S(m_p.dt_max));
-          alpha *= S(m_p.f_alpha);
+        m_keep_v = 1 - m_alpha;
+        m_add_f = ff > 0 ? m_alpha * sqrt(vv / ff) : S(0);
+        if (m_n_pos > m_p.n_min) {
+          m_dt = std::min(m_dt * S(m_p.f_inc), S(m_p.dt_max));
+          m_alpha *= S(m_p.f_alpha);
         }
-        ++n_pos;
+        ++m_n_pos;
       } else {
-        keep_v = 0;
-        add_f = 0;
-        dt *= S(m_p.f_dec);
-        alpha = S(m_p.alpha_start);
-        n_pos = 0;
+        m_keep_v = 0;
+        m_add_f = 0;
+        m_dt *= S(m_p.f_dec);
+        m_alpha = S(m_p.alpha_start);
+        m_n_pos = 0;
       }
+      return step_outcome::moved;
     }
-    measure_residual(obj, conv, res);
-    return res;
+
+   private:
+    fire_parameters m_p;
+    flat_vector_t<S> m_v, m_f_old, m_step;
+    S m_dt, m_alpha;
+    S m_keep_v = 1, m_add_f = 0;  // mixing v <- keep_v v + add_f F, applied with the next move
+    int m_n_pos = 0;
+  };
+
+  template <Objective O>
+  stepper<O> start(O& obj) const {
+    return stepper<O>(m_p, obj);
   }
 
  private:
-  template <class V>
-  void limit_step(V& step) const {
-    using S = typename V::Scalar;
-    if (m_p.max_step <= 0 || step.size() == 0) return;
-    const S big = step.cwiseAbs().maxCoeff();
-    if (big > S(m_p.max_step)) step *= S(m_p.max_step) / big;
-  }
   fire_parameters m_p;
 };
+
+static_assert(Minimizer<fire>);
 
 }  // namespace jampack

@@ -6,10 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "concepts.hpp"
-#include "convergence.hpp"
-#include "detail/progress.hpp"
-#include "result.hpp"
+#include "driver.hpp"
 
 namespace jampack {
 
@@ -34,89 +31,96 @@ struct fire2_parameters {
 /// FIRE 2.0: semi-implicit Euler steps (v += dt F, mixing, x += dt v); dt and alpha adapt only
 /// after n_delay downhill steps; on an uphill step (P = F . v <= 0) the state goes back half a
 /// step (x -= dt v / 2), v = 0, and dt shrinks (never below dt_min; not during the initial delay).
-class fire2 {
+class fire2 : public stepping_minimizer<fire2> {
  public:
   static constexpr const char* name() noexcept { return "fire2"; }
+  static constexpr watched_forces watches = watched_forces::generalized;
   fire2() = default;
   explicit fire2(fire2_parameters p) : m_p(p) {}
   const fire2_parameters& parameters() const noexcept { return m_p; }
+  driver_limits limits() const noexcept { return {m_p.max_iterations, m_p.stall_window}; }
 
-  template <Objective O, class Conv>
-  minimize_result<typename O::scalar_type> minimize(O& obj, const Conv& conv) {
+  /// One run's state: velocities, time step, mixing, and the counts of downhill and uphill steps.
+  template <Objective O>
+  class stepper {
+   public:
     using S = typename O::scalar_type;
-    using std::abs;
-    using std::isfinite;
-    using std::sqrt;
-    minimize_result<S> res;
-    auto q = obj.state();
-    const Eigen::Index n = q.size();
-    flat_vector_t<S> v = flat_vector_t<S>::Zero(n), step(n);
-    S dt = S(m_p.dt), alpha = S(m_p.alpha_start);
-    long n_pos = 0, n_neg = 0;
-    res.value = obj.evaluate();
-    detail::progress_monitor<S> progress(m_p.stall_window);
-    for (long it = 0;; ++it) {
-      // P = F.v, |F|^2, |v|^2, max |F_k| (Eigen's vectorized reductions)
+    stepper(const fire2_parameters& p, O& obj)
+        : m_p(p), m_v(flat_vector_t<S>::Zero(obj.state().size())), m_step(m_v.size()), m_dt(S(p.dt)),
+          m_alpha(S(p.alpha_start)) {}
+
+    step_outcome step(O& obj, S& value) {
+      using std::sqrt;
+      auto q = obj.state();
+      const Eigen::Index n = q.size();
+      // P = F.v, |F|^2, |v|^2 (Eigen's vectorized reductions)
       const auto fv = obj.forces();
       const S* f = fv.data();
-      S* vp = v.data();
+      S* vp = m_v.data();
       S* xp = q.data();
-      S p = fv.dot(v), ff = fv.squaredNorm(), vv = v.squaredNorm();
-      const S fmax = detail::max_component(fv);
-      res.iterations = it;
-      if (!isfinite(res.value) || !isfinite(fmax)) { res.status = minimize_status::non_finite; break; }
-      if (conv(obj)) { res.status = minimize_status::converged; break; }
-      if (it >= m_p.max_iterations) { res.status = minimize_status::iteration_limit; break; }
-      if (!progress.update(it, fmax, res.value, obj.value_rounding())) { res.status = minimize_status::stalled; break; }
+      S p = fv.dot(m_v), ff = fv.squaredNorm(), vv = m_v.squaredNorm();
       S back = 0;  // uphill: x -= dt v / 2 (with the reduced dt), v = 0
       if (p > 0) {
-        ++n_pos;
-        n_neg = 0;
-        if (n_pos > m_p.n_delay) {
-          dt = std::min(dt * S(m_p.f_inc), S(m_p.dt_max));
-          alpha *= S(m_p.f_alpha);
+        ++m_n_pos;
+        m_n_neg = 0;
+        if (m_n_pos > m_p.n_delay) {
+          m_dt = std::min(m_dt * S(m_p.f_inc), S(m_p.dt_max));
+          m_alpha *= S(m_p.f_alpha);
         }
       } else {
-        n_pos = 0;
-        if (++n_neg > m_p.n_negative_max) { res.status = minimize_status::stalled; break; }
-        if (!(m_p.initial_delay && it < m_p.n_delay)) {
-          if (dt * S(m_p.f_dec) >= S(m_p.dt_min)) dt *= S(m_p.f_dec);
-          alpha = S(m_p.alpha_start);
+        m_n_pos = 0;
+        if (++m_n_neg > m_p.n_negative_max) return step_outcome::stalled;
+        if (!(m_p.initial_delay && m_iteration < m_p.n_delay)) {
+          if (m_dt * S(m_p.f_dec) >= S(m_p.dt_min)) m_dt *= S(m_p.f_dec);
+          m_alpha = S(m_p.alpha_start);
         }
-        back = dt / 2;
+        back = m_dt / 2;
         p = 0;
         vv = 0;
       }
+      ++m_iteration;
       // semi-implicit Euler v += dt F, mixing v <- (1 - alpha) v + alpha |v| F/|F|, x += dt v;
       // |v + dt F|^2 follows from the sums above, so all of it is one more pass
       const S keep_v = back > 0 ? S(0) : S(1);
-      const S kicked = sqrt(std::max(S(0), keep_v * vv + 2 * dt * p + dt * dt * ff));
-      const S mix_f = ff > 0 ? alpha * kicked / sqrt(ff) : S(0);
-      const S c_v = (1 - alpha) * keep_v, c_f = (1 - alpha) * dt + mix_f;
+      const S kicked = sqrt(std::max(S(0), keep_v * vv + 2 * m_dt * p + m_dt * m_dt * ff));
+      const S mix_f = ff > 0 ? m_alpha * kicked / sqrt(ff) : S(0);
+      const S c_v = (1 - m_alpha) * keep_v, c_f = (1 - m_alpha) * m_dt + mix_f;
       if (m_p.max_step > 0) {
         for (Eigen::Index k = 0; k < n; ++k) {
           const S vk = c_v * vp[k] + c_f * f[k];
-          step[k] = dt * vk - back * vp[k];
+          m_step[k] = m_dt * vk - back * vp[k];
           vp[k] = vk;
         }
-        const S big = step.cwiseAbs().maxCoeff();
-        if (big > S(m_p.max_step)) step *= S(m_p.max_step) / big;
-        q += step;
+        detail::cap_step(m_step, m_p.max_step);
+        q += m_step;
       } else {
         for (Eigen::Index k = 0; k < n; ++k) {
           const S vk = c_v * vp[k] + c_f * f[k];
-          xp[k] += dt * vk - back * vp[k];
+          xp[k] += m_dt * vk - back * vp[k];
           vp[k] = vk;
         }
       }
-      res.value = obj.evaluate();
+      value = obj.evaluate();
+      return step_outcome::moved;
     }
-    measure_residual(obj, conv, res);
-    return res;
+
+   private:
+    fire2_parameters m_p;
+    flat_vector_t<S> m_v, m_step;
+    S m_dt, m_alpha;
+    long m_n_pos = 0, m_n_neg = 0;
+    long m_iteration = 0;  // steps taken: the initial delay counts them
+  };
+
+  template <Objective O>
+  stepper<O> start(O& obj) const {
+    return stepper<O>(m_p, obj);
   }
 
  private:
   fire2_parameters m_p;
 };
+
+static_assert(Minimizer<fire2>);
 
 }  // namespace jampack

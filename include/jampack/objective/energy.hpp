@@ -2,12 +2,10 @@
 /// \file
 /// The potential energy U(x) of a scene as a minimization objective (constant volume).
 
-#include <cmath>
-#include <limits>
-
 #include "../core/vector.hpp"
 #include "../scene.hpp"
-#include "../minimize/concepts.hpp"
+#include "concepts.hpp"
+#include "detail/rounding.hpp"
 
 namespace jampack {
 
@@ -15,7 +13,7 @@ namespace jampack {
 /// generalized forces are the particle forces. Holds references: the scene and the positions
 /// must outlive it.
 template <class Scene>
-class energy_objective {
+class [[nodiscard]] energy_objective {
  public:
   using scalar_type = typename Scene::scalar_type;
   using positions_type = typename Scene::positions_type;
@@ -35,16 +33,10 @@ class energy_objective {
     m_contacts = e.contacts;
     return m_value;
   }
-  /// Rounding error of the last value. Each pair energy V(r) inherits the error eps r |V'(r)|
-  /// of r (the overlap 1 - r/D cancels digits near contact), so the total is about
-  /// eps sum |f_ij| r_ij <= eps D_max sqrt(2 N_c U) for harmonic contacts (Cauchy-Schwarz);
-  /// near jamming this is far above eps U. Line searches treat smaller rises as no rise.
+  /// Rounding error of the last value (detail::pair_sum_rounding): line searches treat smaller
+  /// rises as no rise.
   scalar_type value_rounding() const {
-    using std::abs;
-    using std::sqrt;
-    const scalar_type eps = std::numeric_limits<scalar_type>::epsilon();
-    const scalar_type d = m_scene.dispersity().max_diameter();
-    return eps * (abs(m_value) + d * sqrt(2 * scalar_type(m_contacts) * abs(m_value)));
+    return detail::pair_sum_rounding(m_value, m_value, m_scene.dispersity().max_diameter(), m_contacts);
   }
   const_flat_map forces() const { return const_flat_map(m_f.data(), m_f.size()); }
   const positions_type& particle_forces() const noexcept { return m_f; }

@@ -9,9 +9,10 @@
 #include "../boundary/concepts.hpp"
 #include "../core/error.hpp"
 #include "../core/vector.hpp"
-#include "../minimize/concepts.hpp"
 #include "../observables/stress.hpp"
 #include "../scene.hpp"
+#include "concepts.hpp"
+#include "detail/rounding.hpp"
 
 namespace jampack {
 
@@ -93,13 +94,9 @@ class enthalpy_objective {
   }
   /// dH/d ln V = V (P* - P) at the last evaluation.
   scalar_type volume_derivative() const noexcept { return m_scene.box().volume() * (m_target - m_pressure); }
-  /// Rounding error of H: that of U (see energy_objective) plus eps P* V.
+  /// Rounding error of H: that of U plus eps P* V (detail::pair_sum_rounding).
   scalar_type value_rounding() const {
-    using std::abs;
-    using std::sqrt;
-    const scalar_type eps = std::numeric_limits<scalar_type>::epsilon();
-    const scalar_type d = m_scene.dispersity().max_diameter();
-    return eps * (abs(m_value) + d * sqrt(2 * scalar_type(m_contacts) * abs(m_energy)));
+    return detail::pair_sum_rounding(m_value, m_energy, m_scene.dispersity().max_diameter(), m_contacts);
   }
   long evaluations() const noexcept { return m_evaluations; }
 

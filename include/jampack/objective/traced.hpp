@@ -6,7 +6,7 @@
 
 #include <utility>
 
-#include "../minimize/concepts.hpp"
+#include "concepts.hpp"
 
 namespace jampack {
 

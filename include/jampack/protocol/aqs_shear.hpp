@@ -13,54 +13,38 @@
 #include "../core/error.hpp"
 #include "../core/null_observer.hpp"
 #include "../minimize/result.hpp"
-#include "../observables/snapshot.hpp"
+#include "concepts.hpp"
 #include "ensemble.hpp"
+#include "relax.hpp"
 
 namespace jampack {
+
+namespace detail {
+/// The checks of relax plus a boundary that can shear, before anything reads the strain.
+template <class Scene, class M, class Conv, class E>
+constexpr void check_shear_arguments() {
+  static_assert(ShearableBoundary<typename Scene::boundary_type>,
+                "AQS needs a boundary that can shear: use lees_edwards_box<Dim, Scalar>, not periodic_box");
+  check_relaxation_arguments<Scene, M, Conv, E>();
+}
+}  // namespace detail
 
 /// One AQS step as observers see it: the strain reached, the relaxation's result, and the
 /// observables of the relaxed configuration.
 template <int Dim, class S>
-struct aqs_record {
-  long step = 0;
-  S gamma = 0;
-  minimize_result<S> relaxation;
-  snapshot<Dim, S> observed;
-};
+using aqs_record = relax_record<Dim, S>;
 
 /// Strain target `gamma`, reached from the box's current strain by one affine step, then a
 /// relaxation. The increment is taken from the target (not accumulated), so a path of many
 /// steps lands exactly on k * dgamma.
-template <class Scene, class Minimizer, class Conv, class Ensemble = constant_volume>
-aqs_record<Scene::dim, typename Scene::scalar_type> aqs_step(Scene& scene, typename Scene::positions_type& x,
-                                                             Minimizer& minimizer, const Conv& conv,
-                                                             typename Scene::scalar_type gamma,
-                                                             const Ensemble& ensemble = {}) {
-  static_assert(ShearableBoundary<typename Scene::boundary_type>,
-                "AQS needs a boundary that can shear: use lees_edwards_box<Dim, Scalar>, not periodic_box");
-  aqs_record<Scene::dim, typename Scene::scalar_type> rec;
+template <class Scene, class M, class Conv, class E = constant_volume>
+[[nodiscard]] aqs_record<Scene::dim, typename Scene::scalar_type> aqs_step(Scene& scene, typename Scene::positions_type& x,
+                                                                           M&& minimizer, const Conv& conv,
+                                                                           typename Scene::scalar_type gamma,
+                                                                           const E& ensemble = {}) {
+  detail::check_shear_arguments<Scene, M, Conv, E>();
   affine_shear(scene.box(), x, gamma - scene.box().strain());
-  auto objective = ensemble.objective(scene, x);
-  rec.relaxation = minimizer.minimize(objective, ensemble.convergence(conv));
-  rec.gamma = scene.box().strain();
-  rec.observed = measure(scene, x);
-  return rec;
-}
-
-/// Relax in place at the current strain (the step before the first shear step).
-template <class Scene, class Minimizer, class Conv, class Ensemble = constant_volume>
-aqs_record<Scene::dim, typename Scene::scalar_type> relax(Scene& scene, typename Scene::positions_type& x,
-                                                          Minimizer& minimizer, const Conv& conv,
-                                                          const Ensemble& ensemble = {}) {
-  aqs_record<Scene::dim, typename Scene::scalar_type> rec;
-  auto objective = ensemble.objective(scene, x);
-  rec.relaxation = minimizer.minimize(objective, ensemble.convergence(conv));
-  rec.gamma = [&] {
-    if constexpr (ShearableBoundary<typename Scene::boundary_type>) return scene.box().strain();
-    else return typename Scene::scalar_type(0);
-  }();
-  rec.observed = measure(scene, x);
-  return rec;
+  return relax(scene, x, minimizer, conv, ensemble);
 }
 
 /// Summary of a strain path.
@@ -138,12 +122,15 @@ void append_leg(std::vector<S>& path, S from, S to, double dgamma) {
 /// Uniform shear from the current strain gamma_0 to gamma_0 + gamma_max in steps of dgamma (a
 /// shorter last step when gamma_max is not a whole number of steps).
 /// The observer is called as observer(record, scene, x) after every step.
-template <class Scene, class Minimizer, class Conv, class Ensemble = constant_volume, class Observer = null_observer>
-aqs_result<Scene::dim, typename Scene::scalar_type> aqs_shear(Scene& scene, typename Scene::positions_type& x,
-                                                             Minimizer& minimizer, const Conv& conv,
-                                                             const aqs_parameters& p, const Ensemble& ensemble = {},
-                                                             Observer&& observer = {}) {
+template <class Scene, class M, class Conv, class E = constant_volume, class Obs = null_observer>
+[[nodiscard]] aqs_result<Scene::dim, typename Scene::scalar_type> aqs_shear(Scene& scene, typename Scene::positions_type& x,
+                                                                           M&& minimizer, const Conv& conv,
+                                                                           const aqs_parameters& p, const E& ensemble = {},
+                                                                           Obs&& observer = {}) {
   using S = typename Scene::scalar_type;
+  detail::check_shear_arguments<Scene, M, Conv, E>();
+  static_assert(Observer<std::remove_cvref_t<Obs>, aqs_record<Scene::dim, S>, Scene>,
+                "the observer must be callable as observer(record, scene, x) with an aqs_record");
   detail::check_aqs(p);
   aqs_result<Scene::dim, S> out;
   const S gamma0 = scene.box().strain();
@@ -154,7 +141,7 @@ aqs_result<Scene::dim, typename Scene::scalar_type> aqs_shear(Scene& scene, type
     auto rec = aqs_step(scene, x, minimizer, conv, target, ensemble);
     rec.step = k;
     detail::accumulate(out, rec, p.stress_threshold);
-    if constexpr (!is_null_observer_v<Observer>) observer(rec, scene, x);
+    if constexpr (!is_null_observer_v<Obs>) observer(rec, scene, x);
     if (p.stop_on_failure && !rec.relaxation.converged()) break;
   }
   return out;
@@ -175,12 +162,15 @@ struct cyclic_parameters {
 /// cycle the configuration is compared with the one at its start (minimum-image displacement
 /// of every particle); the first cycle after which all moved less than return_tolerance is the
 /// absorbing cycle (the state is a limit cycle of period one).
-template <class Scene, class Minimizer, class Conv, class Ensemble = constant_volume, class Observer = null_observer>
-aqs_result<Scene::dim, typename Scene::scalar_type> cyclic_shear(Scene& scene, typename Scene::positions_type& x,
-                                                                Minimizer& minimizer, const Conv& conv,
-                                                                const cyclic_parameters& p,
-                                                                const Ensemble& ensemble = {}, Observer&& observer = {}) {
+template <class Scene, class M, class Conv, class E = constant_volume, class Obs = null_observer>
+[[nodiscard]] aqs_result<Scene::dim, typename Scene::scalar_type> cyclic_shear(Scene& scene, typename Scene::positions_type& x,
+                                                                              M&& minimizer, const Conv& conv,
+                                                                              const cyclic_parameters& p,
+                                                                              const E& ensemble = {}, Obs&& observer = {}) {
   using S = typename Scene::scalar_type;
+  detail::check_shear_arguments<Scene, M, Conv, E>();
+  static_assert(Observer<std::remove_cvref_t<Obs>, aqs_record<Scene::dim, S>, Scene>,
+                "the observer must be callable as observer(record, scene, x) with an aqs_record");
   using std::sqrt;
   detail::check_aqs({p.dgamma, p.amplitude, p.stress_threshold, p.stop_on_failure});
   if (p.cycles < 0) detail::throw_invalid("cycle count is ", p.cycles, "; it must be >= 0");
@@ -200,7 +190,7 @@ aqs_result<Scene::dim, typename Scene::scalar_type> cyclic_shear(Scene& scene, t
       auto rec = aqs_step(scene, x, minimizer, conv, gamma0 + g, ensemble);
       rec.step = ++step;
       detail::accumulate(out, rec, p.stress_threshold);
-      if constexpr (!is_null_observer_v<Observer>) observer(rec, scene, x);
+      if constexpr (!is_null_observer_v<Obs>) observer(rec, scene, x);
       if (p.stop_on_failure && !rec.relaxation.converged()) { failed = true; break; }
     }
     if (failed) break;

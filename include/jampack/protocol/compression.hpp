@@ -13,8 +13,9 @@
 #include "../minimize/result.hpp"
 #include "../observables/packing_fraction.hpp"
 #include "../observables/snapshot.hpp"
-#include "aqs_shear.hpp"
+#include "concepts.hpp"
 #include "ensemble.hpp"
+#include "relax.hpp"
 
 namespace jampack {
 
@@ -29,10 +30,11 @@ void set_packing_fraction(Scene& scene, typename Scene::positions_type& x, typen
 }
 
 /// Rapid quench (the paper's PD protocol): inflate instantly to phi, then minimize the energy.
-template <class Scene, class Minimizer, class Conv>
-aqs_record<Scene::dim, typename Scene::scalar_type> rapid_quench(Scene& scene, typename Scene::positions_type& x,
-                                                                 Minimizer& minimizer, const Conv& conv,
-                                                                 typename Scene::scalar_type phi) {
+template <class Scene, class M, class Conv>
+[[nodiscard]] relax_record<Scene::dim, typename Scene::scalar_type> rapid_quench(Scene& scene, typename Scene::positions_type& x,
+                                                                               M&& minimizer, const Conv& conv,
+                                                                               typename Scene::scalar_type phi) {
+  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
   set_packing_fraction(scene, x, phi);
   return relax(scene, x, minimizer, conv, constant_volume{});
 }
@@ -41,22 +43,25 @@ aqs_record<Scene::dim, typename Scene::scalar_type> rapid_quench(Scene& scene, t
 /// to phi_target (the last step lands on it exactly), relaxing the energy after each step. The
 /// observer gets (record, scene, x); record.gamma holds the strain (unchanged), observed.phi
 /// the packing fraction. Returns the records, one a step.
-template <class Scene, class Minimizer, class Conv, class Observer = null_observer>
-std::vector<aqs_record<Scene::dim, typename Scene::scalar_type>> isotropic_compression(
-    Scene& scene, typename Scene::positions_type& x, Minimizer& minimizer, const Conv& conv,
-    typename Scene::scalar_type phi_target, double dphi = 1e-4, Observer&& observer = {}) {
+template <class Scene, class M, class Conv, class Obs = null_observer>
+[[nodiscard]] std::vector<relax_record<Scene::dim, typename Scene::scalar_type>> isotropic_compression(
+    Scene& scene, typename Scene::positions_type& x, M&& minimizer, const Conv& conv,
+    typename Scene::scalar_type phi_target, double dphi = 1e-4, Obs&& observer = {}) {
   using S = typename Scene::scalar_type;
+  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
+  static_assert(Observer<std::remove_cvref_t<Obs>, relax_record<Scene::dim, S>, Scene>,
+                "the observer must be callable as observer(record, scene, x) with a relax_record");
   if (!(dphi > 0)) detail::throw_invalid("compression step dphi is ", dphi, "; it must be > 0");
   if (!(phi_target > 0 && phi_target < 1)) detail::throw_invalid("target packing fraction is ", phi_target, "; it must lie in (0, 1)");
   const S phi0 = packing_fraction(scene, x);
   if (phi_target < phi0) detail::throw_invalid("target packing fraction ", phi_target, " is below the start ", phi0, "; this is a compression");
-  std::vector<aqs_record<Scene::dim, S>> out;
+  std::vector<relax_record<Scene::dim, S>> out;
   const auto steps = static_cast<long>(std::ceil(double((phi_target - phi0) / S(dphi)) - 1e-9));
   for (long k = 1; k <= steps; ++k) {
     const S phi = k == steps ? phi_target : phi0 + S(k) * S(dphi);
     auto rec = rapid_quench(scene, x, minimizer, conv, phi);
     rec.step = k;
-    if constexpr (!is_null_observer_v<Observer>) observer(rec, scene, x);
+    if constexpr (!is_null_observer_v<Obs>) observer(rec, scene, x);
     out.push_back(std::move(rec));
     if (!out.back().relaxation.converged()) break;
   }

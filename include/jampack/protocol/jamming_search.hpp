@@ -10,6 +10,7 @@
 #include "../core/error.hpp"
 #include "../minimize/result.hpp"
 #include "compression.hpp"
+#include "concepts.hpp"
 
 namespace jampack {
 
@@ -78,11 +79,12 @@ inline void check_jamming(const jamming_parameters& p) {
 /// Jamming-density search from the current configuration. Leaves x at phi_j (unjammed, relaxed).
 /// Jammed means E/N > jammed_energy after minimization. The energy is relaxed at each density
 /// from the previous minimum, so the search follows one basin down to its jamming point.
-template <class Scene, class Minimizer, class Conv>
-jamming_result<typename Scene::scalar_type> jamming_search(Scene& scene, typename Scene::positions_type& x,
-                                                           Minimizer& minimizer, const Conv& conv,
+template <class Scene, class M, class Conv>
+[[nodiscard]] jamming_result<typename Scene::scalar_type> jamming_search(Scene& scene, typename Scene::positions_type& x,
+                                                           M&& minimizer, const Conv& conv,
                                                            const jamming_parameters& p = {}) {
   using S = typename Scene::scalar_type;
+  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
   detail::check_jamming(p);
   jamming_result<S> out;
   const S n = S(particle_count(x));

@@ -6,8 +6,10 @@
 /// AQS at phi > phi_J, which unjams the packing, followed by the search for its phi_j > phi_J.
 
 #include <cstdint>
+#include <utility>
 
 #include "../core/error.hpp"
+#include "../core/null_observer.hpp"
 #include "aqs_shear.hpp"
 #include "compression.hpp"
 #include "hard_sphere_mc.hpp"
@@ -19,10 +21,11 @@ namespace jampack {
 /// higher density has no overlap beyond round-off, and the dilation opens every contact by a
 /// relative margin/d, so the result is a valid hard-sphere configuration at phi. Returns false
 /// if the relaxed energy is not zero (phi is too dense to be unjammed).
-template <class Scene, class Minimizer, class Conv>
-bool remove_overlaps(Scene& scene, typename Scene::positions_type& x, Minimizer& minimizer, const Conv& conv,
+template <class Scene, class M, class Conv>
+[[nodiscard]] bool remove_overlaps(Scene& scene, typename Scene::positions_type& x, M&& minimizer, const Conv& conv,
                      typename Scene::scalar_type phi, double margin = 1e-4) {
   using S = typename Scene::scalar_type;
+  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
   auto rec = rapid_quench(scene, x, minimizer, conv, phi * S(1 + margin));
   set_packing_fraction(scene, x, phi);
   return rec.relaxation.value / S(particle_count(x)) < S(1e-20);
@@ -40,16 +43,18 @@ template <class S>
 struct preparation_result {
   hard_sphere_mc_statistics mc;
   double mc_displacement = 0;
+  minimize_result<S> quench;  ///< the relaxation after the rapid compression to quench_phi
   jamming_result<S> jamming;
 };
 
 /// Hard-sphere MC at phi_hard_spheres (from any start: overlaps are relaxed away first), rapid
 /// compression to quench_phi with a minimization, then the jamming search. Leaves x at phi_J.
-template <class Scene, class Minimizer, class Conv>
-preparation_result<typename Scene::scalar_type> prepare_at_jamming(Scene& scene, typename Scene::positions_type& x,
-                                                                   Minimizer& minimizer, const Conv& conv,
+template <class Scene, class M, class Conv>
+[[nodiscard]] preparation_result<typename Scene::scalar_type> prepare_at_jamming(Scene& scene, typename Scene::positions_type& x,
+                                                                   M&& minimizer, const Conv& conv,
                                                                    const preparation_parameters& p, std::uint64_t seed) {
   using S = typename Scene::scalar_type;
+  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
   preparation_result<S> out;
   if (!remove_overlaps(scene, x, minimizer, conv, S(p.phi_hard_spheres)))
     detail::throw_invalid("hard-sphere density ", p.phi_hard_spheres, " is too dense to remove every overlap");
@@ -62,7 +67,7 @@ preparation_result<typename Scene::scalar_type> prepare_at_jamming(Scene& scene,
     out.mc_displacement = double(mc.max_displacement());
   }
   scene.neighbors().invalidate();
-  rapid_quench(scene, x, minimizer, conv, S(p.quench_phi));
+  out.quench = rapid_quench(scene, x, minimizer, conv, S(p.quench_phi)).relaxation;
   out.jamming = jamming_search(scene, x, minimizer, conv, p.search);
   return out;
 }
@@ -91,11 +96,12 @@ struct annealing_result {
 /// Mechanical annealing (Das, Vinutha, Sastry, PNAS 2020), first half: compress a packing from
 /// its phi_J to phi in small steps and shear it cyclically 0 -> A -> 0 -> -A -> 0 until the
 /// absorbing state (or max_cycles). Leaves x annealed at phi (unjammed if it worked).
-template <class Scene, class Minimizer, class Conv>
-annealing_result<typename Scene::scalar_type> anneal_by_cyclic_shear(Scene& scene, typename Scene::positions_type& x,
-                                                                    Minimizer& minimizer, const Conv& conv,
+template <class Scene, class M, class Conv>
+[[nodiscard]] annealing_result<typename Scene::scalar_type> anneal_by_cyclic_shear(Scene& scene, typename Scene::positions_type& x,
+                                                                    M&& minimizer, const Conv& conv,
                                                                     const annealing_parameters& p) {
   using S = typename Scene::scalar_type;
+  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
   annealing_result<S> out;
   const S phi0 = packing_fraction(scene, x);
   if (!(S(p.phi) > phi0)) detail::throw_invalid("annealing density ", p.phi, " is not above the start ", phi0);
@@ -117,12 +123,14 @@ annealing_result<typename Scene::scalar_type> anneal_by_cyclic_shear(Scene& scen
 }
 
 /// Mechanical annealing, whole: anneal_by_cyclic_shear, then the jamming search for the
-/// jamming density phi_j of the annealed packing. Leaves x at phi_j.
-template <class Scene, class Minimizer, class Conv>
-annealing_result<typename Scene::scalar_type> mechanical_annealing(Scene& scene, typename Scene::positions_type& x,
-                                                                  Minimizer& minimizer, const Conv& conv,
-                                                                  const annealing_parameters& p) {
+/// jamming density phi_j of the annealed packing. Leaves x at phi_j. `on_annealed(scene, x,
+/// result)` sees the annealed packing at phi before the search moves it (to write it, say).
+template <class Scene, class M, class Conv, class Hook = null_observer>
+[[nodiscard]] annealing_result<typename Scene::scalar_type> mechanical_annealing(Scene& scene, typename Scene::positions_type& x,
+                                                                  M&& minimizer, const Conv& conv,
+                                                                  const annealing_parameters& p, Hook&& on_annealed = {}) {
   auto out = anneal_by_cyclic_shear(scene, x, minimizer, conv, p);
+  if constexpr (!is_null_observer_v<Hook>) on_annealed(std::as_const(scene), std::as_const(x), std::as_const(out));
   out.jamming = jamming_search(scene, x, minimizer, conv, p.search);
   return out;
 }

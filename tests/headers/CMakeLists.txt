@@ -1,0 +1,16 @@
+# Every public header compiles when included alone: one generated translation unit per header
+# under include/jampack, compiled into one object library. Building it is the test.
+file(GLOB_RECURSE JAMPACK_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/jampack/*.hpp)
+set(header_units)
+foreach(header ${JAMPACK_PUBLIC_HEADERS})
+  string(MAKE_C_IDENTIFIER ${header} id)
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/alone/${id}.cpp)
+  file(GENERATE OUTPUT ${unit} CONTENT "#include <${header}>\n#include <${header}>  // and twice\n")
+  list(APPEND header_units ${unit})
+endforeach()
+add_library(jampack_headers_alone OBJECT EXCLUDE_FROM_ALL ${header_units})
+target_link_libraries(jampack_headers_alone PRIVATE jampack::jampack)
+target_compile_options(jampack_headers_alone PRIVATE ${JAMPACK_WARNINGS} -fsyntax-only)
+add_test(NAME headers_compile_alone
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target jampack_headers_alone)
