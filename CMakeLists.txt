@@ -16,7 +16,6 @@ option(JAMPACK_BUILD_BENCHMARKS "Build the Google Benchmark programs (target: be
 option(JAMPACK_NATIVE "Compile examples, benchmarks and the native test target with -march=native (the SIMD force kernel)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 
 include(GNUInstallDirs)
@@ -26,7 +25,20 @@ target_include_directories(jampack INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(jampack INTERFACE cxx_std_20)
-target_link_libraries(jampack INTERFACE Eigen3::Eigen Boost::headers Threads::Threads)
+target_link_libraries(jampack INTERFACE Eigen3::Eigen Threads::Threads)
+
+# jampack::native: the library plus -march=native, so that a research code's scenes run the SIMD
+# force kernel (scene::kernel_name() says avx512 or avx2 instead of generic). GCC 12's AVX-512
+# intrinsics make -Wmaybe-uninitialized report false positives at every inlined use (gone in GCC
+# 13); the target silences that warning for GCC < 13 only. The flags are evaluated in the
+# consumer's build, for the consumer's compiler and machine.
+add_library(jampack_native INTERFACE)
+add_library(jampack::native ALIAS jampack_native)
+set_target_properties(jampack_native PROPERTIES EXPORT_NAME native)
+target_link_libraries(jampack_native INTERFACE jampack)
+target_compile_options(jampack_native INTERFACE
+  $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-march=native>
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-maybe-uninitialized>)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(JAMPACK_WARNINGS -Wall -Wextra -Wpedantic)
@@ -45,7 +57,7 @@ endif()
 
 # ---- install and package export: find_package(jampack CONFIG REQUIRED) ----
 include(CMakePackageConfigHelpers)
-install(TARGETS jampack EXPORT jampackTargets)
+install(TARGETS jampack jampack_native EXPORT jampackTargets)
 install(DIRECTORY include/jampack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT jampackTargets NAMESPACE jampack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jampack)
 configure_package_config_file(cmake/jampackConfig.cmake.in
@@ -57,7 +69,7 @@ install(FILES ${PROJECT_BINARY_DIR}/jampackConfig.cmake ${PROJECT_BINARY_DIR}/ja
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jampack)
 
 if(JAMPACK_BUILD_EXAMPLES)
-  find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+  find_package(Boost 1.74 REQUIRED COMPONENTS program_options)  # the programs' options; the library needs no Boost
   add_subdirectory(examples)
 endif()
 if(JAMPACK_BUILD_TESTS)

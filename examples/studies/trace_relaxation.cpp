@@ -19,7 +19,7 @@ using namespace jampack;
 template <int Dim, class S, class Pot>
 int trace(const tools::po::variables_map& vm) {
   auto record = read_configuration<S>(vm["input"].as<std::string>());
-  return tools::with_scene<Dim, S, Pot>(record, S(0.1), [&](auto scene) -> int {
+  return jampack::with_record_scene<Dim, S, Pot>(record, S(0.1), [&](auto scene) -> int {
     auto x = positions_of<Dim>(record);
     scene.check(x);
     affine_shear(scene.box(), x, S(vm["dgamma"].as<double>()));
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     tools::add_minimizer_options(desc);
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "trace-relaxation: residual against time")) return 0;
-    const int dim = jampack::read_configuration<double>(vm["input"].as<std::string>()).dim;
+    const int dim = jampack::configuration_dimension(vm["input"].as<std::string>());
     return tools::dispatch(dim, vm["precision"].as<std::string>(), vm["potential"].as<std::string>(),
                            [&]<int Dim, class S, class Pot>() { return trace<Dim, S, Pot>(vm); });
   });

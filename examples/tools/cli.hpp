@@ -1,11 +1,12 @@
 #pragma once
 // Shared plumbing of the jampack command-line programs: option parsing with clear errors,
-// run-time dispatch onto compile-time scenes, and `key: value` summary lines.
+// run-time dispatch onto compile-time scenes, and `key: value` summary lines. The physics and
+// every run-time choice (sizes, minimizer, criterion, scene layout) come from the library.
 
 #include <boost/program_options.hpp>
 #include <jampack/jampack.hpp>
 
-#include <cstdio>
+#include <cmath>
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -49,21 +50,27 @@ inline int guarded(const char* program, const std::function<int()>& body) {
   }
 }
 
+/// Option `key` (if given) must satisfy ok(value); else invalid_input "--key is value; why".
+template <class T, class Ok>
+void require(const po::variables_map& vm, const std::string& key, Ok&& ok, const std::string& why) {
+  if (vm.count(key) && !ok(vm[key].as<T>())) jampack::detail::throw_invalid("--", key, " is ", vm[key].as<T>(), "; ", why);
+}
+/// Option `key` must be one of the names that valid(name) accepts; else "--key is 'name'; choose ...".
+template <class Valid>
+void require_name(const po::variables_map& vm, const std::string& key, Valid&& valid, const std::string& choices) {
+  const auto& name = vm[key].as<std::string>();
+  if (!valid(name)) jampack::detail::throw_invalid("--", key, " is '", name, "'; choose ", choices);
+}
+inline bool in_unit_interval(double v) { return v > 0 && v < 1; }
+
 /// One summary line `key: value`, full precision for scalars.
 template <class T>
 void summary(const std::string& key, const T& value) {
   std::ostringstream out;
-  if constexpr (std::is_floating_point_v<T>) {
-    out.precision(std::numeric_limits<double>::max_digits10);
-    out << static_cast<double>(value);
-  } else if constexpr (std::is_same_v<T, bool>) {
-    out << (value ? "true" : "false");
-  } else if constexpr (std::is_arithmetic_v<T> || std::is_convertible_v<T, std::string>) {
-    out << value;
-  } else {
-    out.precision(std::numeric_limits<double>::max_digits10);
-    out << static_cast<double>(value);
-  }
+  out.precision(std::numeric_limits<double>::max_digits10);
+  if constexpr (std::is_same_v<T, bool>) out << (value ? "true" : "false");
+  else if constexpr (std::is_integral_v<T> || std::is_convertible_v<T, std::string>) out << value;
+  else out << static_cast<double>(value);
   std::cout << key << ": " << out.str() << "\n";
 }
 
@@ -83,32 +90,6 @@ int dispatch(int dim, const std::string& precision, const std::string& potential
   if (dim == 2) return by_precision.template operator()<2>();
   if (dim == 3) return by_precision.template operator()<3>();
   jampack::detail::throw_invalid("--dim is ", dim, "; choose 2 or 3");
-}
-
-/// The scene every program uses: per-particle diameters (any size set), a Lees-Edwards box and
-/// a Verlet list.
-template <int Dim, class S, class Pot>
-using program_scene = jampack::scene<Pot, jampack::polydisperse<S>, jampack::lees_edwards_box<Dim, S>,
-                                     jampack::verlet_list<Dim, S>>;
-
-template <int Dim, class S, class Pot>
-program_scene<Dim, S, Pot> scene_from(const jampack::configuration_record<S>& r, S skin = S(0.1)) {
-  return program_scene<Dim, S, Pot>(Pot{}, jampack::sizes_of(r), jampack::box_of<Dim>(r),
-                                    jampack::verlet_list<Dim, S>(skin));
-}
-
-/// Calls body(scene) with the program scene for a record: two size classes (the packed kernel)
-/// when its diameters take at most two values and the packed kernel can run for S and Pot, else
-/// per-particle diameters. Both compute the same physics; scene.kernel_name() says which loop.
-template <int Dim, class S, class Pot, class Body>
-decltype(auto) with_scene(const jampack::configuration_record<S>& r, S skin, Body&& body) {
-  using classed = jampack::scene<Pot, jampack::bidisperse<S>, jampack::lees_edwards_box<Dim, S>,
-                                 jampack::verlet_list<Dim, S>>;
-  if constexpr (classed::packed_kernel) {
-    if (auto sizes = jampack::two_class_sizes_of(r))
-      return body(classed(Pot{}, std::move(*sizes), jampack::box_of<Dim>(r), jampack::verlet_list<Dim, S>(skin)));
-  }
-  return body(scene_from<Dim, S, Pot>(r, skin));
 }
 
 /// Name of component (a, b) of a stress tensor, e.g. stress_xz.

@@ -26,11 +26,7 @@ int generate(Sizes sizes, int n, double phi, std::uint64_t seed, const std::stri
 
 template <int Dim>
 int generate_sizes(const std::string& kind, int n, double phi, std::uint64_t seed, const std::string& output) {
-  using namespace jampack;
-  if (kind == "mono") return generate<Dim>(monodisperse<double>{}, n, phi, seed, output);
-  if (kind == "bd") return generate<Dim>(bidisperse<double>(n), n, phi, seed, output);
-  if (kind == "pd") return generate<Dim>(paper_polydisperse<double>(n, seed ^ 0x5eedULL), n, phi, seed, output);
-  detail::throw_invalid("--sizes is '", kind, "'; choose mono, bd or pd");
+  return jampack::with_sizes_named<double>(kind, n, seed, [&](auto sizes) { return generate<Dim>(std::move(sizes), n, phi, seed, output); });
 }
 
 }  // namespace
@@ -51,6 +47,8 @@ int main(int argc, char** argv) {
     const int n = vm["N"].as<int>();
     const double phi = vm["phi"].as<double>();
     const auto& sizes = vm["sizes"].as<std::string>();
+    tools::require_name(vm, "sizes", [](const std::string& s) { return s == "mono" || s == "bd" || s == "pd"; },
+                        jampack::size_distribution_names);
     if (n < 2) jampack::detail::throw_invalid("--N is ", n, "; a packing needs N >= 2");
     if (!(phi > 0 && phi < 1)) jampack::detail::throw_invalid("--phi is ", phi, "; it must lie in (0, 1)");
     const auto seed = vm["seed"].as<std::uint64_t>();

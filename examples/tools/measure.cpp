@@ -10,7 +10,7 @@ template <int Dim, class S, class Pot>
 int measure(const std::string& input) {
   using namespace jampack;
   const auto record = read_configuration<S>(input);
-  return tools::with_scene<Dim, S, Pot>(record, S(0.1), [&](auto scene) -> int {
+  return with_record_scene<Dim, S, Pot>(record, S(0.1), [&](auto scene) -> int {
     const auto x = positions_of<Dim>(record);
     scene.check(x);
     positions_t<Dim, S> f;
@@ -54,8 +54,7 @@ int main(int argc, char** argv) {
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "jampack-measure: observables of a configuration")) return 0;
     const auto& input = vm["input"].as<std::string>();
-    // the dimension comes from the file; parse its header once in double to learn it
-    const int dim = jampack::read_configuration<double>(input).dim;
+    const int dim = jampack::configuration_dimension(input);  // the header alone
     return tools::dispatch(dim, vm["precision"].as<std::string>(), vm["potential"].as<std::string>(),
                            [&]<int Dim, class S, class Pot>() { return measure<Dim, S, Pot>(input); });
   });

@@ -6,9 +6,9 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace tools {
 
@@ -36,94 +36,150 @@ inline void add_minimizer_options(po::options_description& desc) {
       ("max-iterations", po::value<long>()->default_value(1000000), "iteration limit of one minimization");
 }
 
-/// The convergence criterion chosen at run time (one type, so the programs instantiate each
-/// minimizer once).
-struct runtime_convergence {
-  bool balanced = false;
-  double ftol = 1e-14;
-  double fraction = 0.995;
-  double balance_threshold() const noexcept { return ftol; }
-  template <class O>
-  bool operator()(const O& o) const {
-    return balanced ? jampack::balanced_fraction_above{ftol, fraction}(o) : jampack::max_force_below{ftol}(o);
-  }
-};
+/// The jamming search of the paper's SI (protocol/jamming_search.hpp).
+inline void add_jamming_options(po::options_description& desc) {
+  desc.add_options()
+      ("dphi-start", po::value<double>()->default_value(5e-4), "first compression step")
+      ("dphi-min", po::value<double>()->default_value(1e-6), "bisection ends below this step")
+      ("jammed-energy", po::value<double>()->default_value(1e-16), "jammed when E/N exceeds this")
+      ("final-cycle", po::value<bool>()->default_value(true), "final compression (1e-5 to E/N > 1e-6) and decompression (1e-6)");
+}
+inline jampack::jamming_parameters jamming_parameters_from(const po::variables_map& vm) {
+  return {.dphi_start = vm["dphi-start"].as<double>(), .dphi_min = vm["dphi-min"].as<double>(),
+          .jammed_energy = vm["jammed-energy"].as<double>(), .final_cycle = vm["final-cycle"].as<bool>()};
+}
 
-inline runtime_convergence convergence_from(const po::variables_map& vm) {
-  runtime_convergence c;
-  const auto& crit = vm["criterion"].as<std::string>();
-  if (crit == "balanced") c.balanced = true;
-  else if (crit != "max-force") jampack::detail::throw_invalid("--criterion is '", crit, "'; choose max-force or balanced");
-  c.ftol = vm["ftol"].as<double>();
-  if (!(c.ftol > 0)) jampack::detail::throw_invalid("--ftol is ", c.ftol, "; it must be > 0");
-  if (vm["max-iterations"].as<long>() <= 0)
-    jampack::detail::throw_invalid("--max-iterations is ", vm["max-iterations"].as<long>(), "; it must be > 0");
-  return c;
+/// The preparations of the paper's Methods (protocol/preparation.hpp): hard-sphere MC before
+/// the search (i), and mechanical annealing by cyclic shear after it.
+inline void add_preparation_options(po::options_description& desc) {
+  desc.add_options()
+      ("prepare", po::value<std::string>()->default_value("random"),
+       "random (search from a random start at --phi, as the SI) | hard-spheres (Methods i: HS MC at 0.363, rapid compression, search)")
+      ("mc-sweeps", po::value<long>()->default_value(2000), "hard-spheres: MC sweeps at fixed step")
+      ("quench-phi", po::value<double>()->default_value(0.60), "hard-spheres: rapid compression target")
+      ("anneal-phi", po::value<double>(), "mechanical annealing at this phi > phi_J, then search phi_j")
+      ("anneal-amplitude", po::value<double>()->default_value(0.07), "annealing: cyclic strain amplitude")
+      ("anneal-dgamma", po::value<double>()->default_value(1e-3), "annealing: strain step")
+      ("anneal-cycles", po::value<long>()->default_value(50), "annealing: cycle limit")
+      ("output-annealed", po::value<std::string>(), "annealing: also write the annealed packing at --anneal-phi (before the phi_j search)");
+}
+inline jampack::preparation_parameters preparation_parameters_from(const po::variables_map& vm, const jampack::jamming_parameters& jp) {
+  return {.sweeps = vm["mc-sweeps"].as<long>(), .quench_phi = vm["quench-phi"].as<double>(), .search = jp};
+}
+inline jampack::annealing_parameters annealing_parameters_from(const po::variables_map& vm, const jampack::jamming_parameters& jp) {
+  return {.phi = vm["anneal-phi"].as<double>(), .amplitude = vm["anneal-amplitude"].as<double>(), .dgamma = vm["anneal-dgamma"].as<double>(),
+          .max_cycles = vm["anneal-cycles"].as<long>(), .search = jp};
+}
+
+/// Checks the start and minimizer options before any work, with messages that name the option.
+inline void check_start_and_minimizer(const po::variables_map& vm) {
+  require<int>(vm, "N", [](int n) { return n >= 2; }, "a packing needs N >= 2");
+  require<double>(vm, "phi", in_unit_interval, "it must lie in (0, 1)");
+  require<int>(vm, "dim", [](int d) { return d == 2 || d == 3; }, "choose 2 or 3");
+  require_name(vm, "sizes", [](const std::string& s) { return s == "mono" || s == "bd" || s == "pd"; },
+               jampack::size_distribution_names);
+  require_name(vm, "minimizer", jampack::is_minimizer_name, jampack::minimizer_names);
+  require_name(vm, "criterion", [](const std::string& c) { return c == "max-force" || c == "balanced"; },
+               "max-force or balanced");
+  require<double>(vm, "ftol", [](double f) { return f > 0; }, "it must be > 0");
+  require<long>(vm, "max-iterations", [](long m) { return m > 0; }, "it must be > 0");
+}
+
+inline jampack::runtime_convergence convergence_from(const po::variables_map& vm) {
+  return jampack::convergence_named(vm["criterion"].as<std::string>(), vm["ftol"].as<double>());
 }
 
 /// Calls body(minimizer) with the minimizer named by --minimizer.
 template <class Body>
 int with_minimizer(const po::variables_map& vm, Body&& body) {
-  const auto& name = vm["minimizer"].as<std::string>();
-  const long it = vm["max-iterations"].as<long>();
-  if (name == "fire") { jampack::fire_parameters p; p.max_iterations = it; jampack::fire m(p); return body(m); }
-  if (name == "fire2") { jampack::fire2_parameters p; p.max_iterations = it; jampack::fire2 m(p); return body(m); }
-  if (name == "cg") { jampack::cg_parameters p; p.max_iterations = it; jampack::conjugate_gradient m(p); return body(m); }
-  jampack::detail::throw_invalid("--minimizer is '", name, "'; choose fire, fire2 or cg");
+  return jampack::with_minimizer_named(vm["minimizer"].as<std::string>(), vm["max-iterations"].as<long>(),
+                                       std::forward<Body>(body));
 }
 
-/// The start configuration in scalar S: the file named by --input, or a random packing.
+/// The start configuration in scalar S: the file named by --input, or a random packing of
+/// sample k (seed --seed + k).
 template <class S>
-jampack::configuration_record<S> start_record(const po::variables_map& vm) {
-  using namespace jampack;
-  if (vm.count("input")) return read_configuration<S>(vm["input"].as<std::string>());
-  const int n = vm["N"].as<int>();
-  const double phi = vm["phi"].as<double>();
-  const int dim = vm["dim"].as<int>();
-  const auto seed = vm["seed"].as<std::uint64_t>();
-  const auto& sizes = vm["sizes"].as<std::string>();
-  if (n < 2) detail::throw_invalid("--N is ", n, "; a packing needs N >= 2");
-  if (!(phi > 0 && phi < 1)) detail::throw_invalid("--phi is ", phi, "; it must lie in (0, 1)");
-  if (dim != 2 && dim != 3) detail::throw_invalid("--dim is ", dim, "; choose 2 or 3");
-  auto make = [&]<int Dim>(auto sz) {
-    auto p = random_packing<lees_edwards_box<Dim, S>>(std::move(sz), n, S(phi), seed);
-    return make_record(p.box, p.sizes, p.x);
-  };
-  auto by_dim = [&](auto sz) { return dim == 2 ? make.template operator()<2>(sz) : make.template operator()<3>(sz); };
-  if (sizes == "mono") return by_dim(monodisperse<S>{});
-  if (sizes == "bd") return by_dim(bidisperse<S>(n));
-  if (sizes == "pd") return by_dim(paper_polydisperse<S>(n, seed ^ 0x5eedULL));
-  detail::throw_invalid("--sizes is '", sizes, "'; choose mono, bd or pd");
+jampack::configuration_record<S> start_record(const po::variables_map& vm, int k = 0) {
+  if (vm.count("input")) return jampack::read_configuration<S>(vm["input"].as<std::string>());
+  return jampack::random_record<S>(vm["dim"].as<int>(), vm["sizes"].as<std::string>(), vm["N"].as<int>(),
+                                   S(vm["phi"].as<double>()), vm["seed"].as<std::uint64_t>() + std::uint64_t(k));
 }
 
-/// Dimension of the start without reading it twice in full: the file's header, or --dim.
+/// Dimension of the start: the file's header, or --dim.
 inline int start_dimension(const po::variables_map& vm) {
-  if (!vm.count("input")) return vm["dim"].as<int>();
-  return jampack::read_configuration<double>(vm["input"].as<std::string>()).dim;
+  return vm.count("input") ? jampack::configuration_dimension(vm["input"].as<std::string>()) : vm["dim"].as<int>();
 }
 
-/// A CSV file written under a temporary name and moved into place by finish(), so a reader
-/// never sees a half-written file under the final name (a crash leaves only the .partial).
-class csv_file {
- public:
-  csv_file() = default;
-  explicit csv_file(const std::string& path) : m_path(path), m_tmp(path + ".jampack-partial"), m_out(m_tmp) {
-    if (!m_out) jampack::detail::throw_invalid("cannot open '", m_tmp, "' for writing");
-    m_out.precision(17);
-  }
-  bool active() const noexcept { return !m_path.empty(); }
-  std::ofstream& stream() noexcept { return m_out; }
-  void finish() {
-    if (!active()) return;
-    m_out.close();
-    std::filesystem::rename(m_tmp, m_path);
-    m_path.clear();
-  }
+/// Calls body(scene, x) with the fastest scene for the record (two size classes where the
+/// diameters allow, scene/from_record.hpp), its positions, checked.
+template <int Dim, class S, class Pot, class Body>
+int with_start_scene(const po::variables_map& vm, const jampack::configuration_record<S>& record, Body&& body) {
+  return jampack::with_record_scene<Dim, S, Pot>(record, S(vm["skin"].as<double>()), [&](auto scene) -> int {
+    auto x = jampack::positions_of<Dim>(record);
+    scene.check(x);
+    return body(scene, x);
+  });
+}
 
- private:
-  std::string m_path, m_tmp;
-  std::ofstream m_out;
-};
+/// The summary lines of a steady-state analysis of the window gamma >= from (observables/series.hpp).
+inline void steady_summary(const jampack::strain_series& series, double from, int dim) {
+  const auto ss = series.steady(from);
+  const std::string sk = dim == 3 ? "sigma_xz" : "sigma_xy";
+  summary("stress_peak_gamma", ss.stress_peak.gamma);
+  summary("stress_peak", ss.stress_peak.value);
+  summary("mu_peak_gamma", ss.mu_peak.gamma);
+  summary("mu_peak", ss.mu_peak.value);
+  summary("steady_from", from);
+  summary("steady_state", ss.reached() ? "reached" : "not_reached");
+  // the window itself, reached or not: mean, block standard error, fitted drift across it
+  const std::pair<std::string, jampack::steady_value> values[] = {
+      {"phi", ss.phi}, {"pressure", ss.pressure}, {sk, ss.shear_stress}, {"mu", ss.mu}};
+  for (const auto& [key, v] : values) {
+    summary("window_" + key, v.mean);
+    summary("window_" + key + "_sem", v.sem);
+    summary("window_" + key + "_drift", v.drift);
+  }
+  if (!ss.reached()) return;
+  for (const auto& [key, v] : values) {
+    const std::string k = key == "phi" ? "phi_s" : key == "pressure" ? "pressure_s" : key == "mu" ? "mu_s" : key + "_s";
+    summary(k, v.mean);
+    summary(k + "_sem", v.sem);
+  }
+}
+
+/// The summary lines of a cyclic shear run: cycles, the absorbing cycle (0: none), last return.
+template <class Result>
+void cyclic_summary(const Result& out) {
+  summary("cycles", out.cycles);
+  summary("absorbing_cycle", out.absorbing_cycle);
+  summary("last_cycle_displacement", out.last_cycle_displacement);
+}
+
+/// key_mean and key_sem over samples (nothing for no samples).
+inline void mean_summary(const std::string& key, const std::vector<double>& values) {
+  if (values.empty()) return;
+  const auto m = jampack::sample_mean(values);
+  summary(key + "_mean", m.mean);
+  summary(key + "_sem", m.sem);
+}
+
+/// The summary lines of the observables of one configuration.
+template <class Snapshot>
+void snapshot_summary(const Snapshot& s, int dim) {
+  summary("energy_per_particle", s.energy_per_particle);
+  summary("pressure", s.pressure);
+  summary(dim == 3 ? "sigma_xz" : "sigma_xy", s.shear_stress);
+  summary("mu", s.mu);
+  summary("Z", s.contacts.z);
+  summary("Z_NR", s.contacts.z_nr);
+}
+
+/// Writes the configuration (positions wrapped into the box) to `path`.
+template <class Scene, class X>
+void write_output(const std::string& path, const Scene& scene, X x) {
+  jampack::wrap_into_box(scene.box(), x);
+  jampack::write_configuration(path, jampack::make_record(scene.box(), scene.dispersity(), x));
+}
 
 /// Progress on stderr at most every few seconds.
 class progress_line {

@@ -2,3 +2,4 @@
 /// \file
 /// Initial configurations.
 #include "configuration/random.hpp"
+#include "configuration/random_record.hpp"

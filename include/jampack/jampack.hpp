@@ -2,6 +2,7 @@
 /// \file
 /// Everything jampack offers, in one include.
 #include "boundary.hpp"
+#include "core/atomic_file.hpp"
 #include "core/null_observer.hpp"
 #include "core/random.hpp"
 #include "configuration.hpp"
@@ -13,3 +14,4 @@
 #include "potential.hpp"
 #include "protocol.hpp"
 #include "scene.hpp"
+#include "scene/from_record.hpp"

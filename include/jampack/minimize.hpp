@@ -2,6 +2,7 @@
 /// \file
 /// Minimizers (FIRE, FIRE 2.0, conjugate gradient), convergence policies, and objectives.
 #include "minimize/concepts.hpp"
+#include "minimize/by_name.hpp"
 #include "minimize/conjugate_gradient.hpp"
 #include "minimize/convergence.hpp"
 #include "minimize/driver.hpp"

@@ -7,5 +7,7 @@
 #include "protocol/hard_sphere_mc.hpp"
 #include "protocol/jamming_search.hpp"
 #include "protocol/preparation.hpp"
+#include "protocol/record_csv.hpp"
 #include "protocol/relax.hpp"
+#include "protocol/samples.hpp"
 #include "protocol/ensemble.hpp"

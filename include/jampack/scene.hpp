@@ -18,165 +18,11 @@
 #include "dispersity/concepts.hpp"
 #include "neighbor/concepts.hpp"
 #include "neighbor/detail/packed_pairs.hpp"
+#include "scene/detail/packed_kernel.hpp"
+#include "scene/evaluation.hpp"
 #include "potential/concepts.hpp"
 
 namespace jampack {
-
-/// What one evaluation computes; combine with |. Unrequested work is compiled out.
-enum want : unsigned { want_energy = 1u, want_forces = 2u, want_virial = 4u, want_all = 7u };
-
-/// The result of one evaluation. `virial` is W = sum_{i<j} f_ij (outer) r_ij with r_ij = r_i - r_j
-/// and f_ij the force on i from j; the paper's stress is sigma = -W / V and the pressure
-/// P = tr(W) / (d V), positive for a compressed packing.
-template <int Dim, class S>
-struct evaluation {
-  S energy{0};
-  matrix_t<Dim, S> virial = matrix_t<Dim, S>::Zero();
-  index_type contacts{0};  ///< pairs with r < D_ij (overlapping)
-};
-
-namespace detail {
-
-#if defined(JAMPACK_PACKED_SCALAR)
-inline constexpr bool packed_scalar_enabled = true;
-#else
-inline constexpr bool packed_scalar_enabled = false;
-#endif
-
-/// Sums of one packed pass: energy, then the virial's upper triangle row by row.
-struct packed_totals {
-  double sums[7] = {};
-  index_type contacts = 0;
-};
-
-/// The packed pair kernel: one pass over the sliced rows of a packed Verlet list
-/// (neighbor/detail/packed_pairs.hpp) in lanes of `L` (core/simd.hpp). A slice holds W rows i in
-/// W lanes; each column brings one partner j per lane. Per column: the separations
-/// (x_i - x_ghost_j: images were fixed at the build), r^2, the lane mask r^2 < r_c^2 from a
-/// register table indexed by the pair's size classes, one full-precision 1/r, the potential's
-/// batched formula, and the masked results: no branch depends on data, so nothing mispredicts
-/// on the contact test. Forces on i stay in registers for the whole slice; forces on j are
-/// subtracted from the caller's force matrix lane after lane (at the offset carried by the row:
-/// a ghost's force lands on the particle it images), so repeated partners in one column are
-/// safe.
-/// Energy and virial are summed lane by lane in compensated blocks (detail::lane_sums).
-/// Without ghosts (one lane, the portable backend) the separation takes the box's own minimum
-/// image and r^2 its squaredNorm, which makes the result agree with the generic loop to the bit
-/// pair by pair.
-template <unsigned What, class L, int Dim, bool Ghosts, class Potential, class Box>
-packed_totals packed_pass(const packed_pairs<Dim>& pk, const Potential& potential, const Box& box, const double (&rc2)[8],
-                          const double (&inv_d)[8], std::uint64_t classes, double* forces) {
-  static_assert(Ghosts || L::width == 1, "only the one-lane backend takes minimum images in the loop");
-  using vec = typename L::vec;
-  using tag = typename L::tag;
-  constexpr int W = L::width;
-  constexpr bool e_on = (What & want_energy) != 0;
-  constexpr bool f_on = (What & want_forces) != 0;
-  constexpr bool w_on = (What & want_virial) != 0;
-  constexpr int n_w = w_on ? Dim * (Dim + 1) / 2 : 0;
-  const typename L::table rc2_t = L::make_table(rc2), inv_d_t = L::make_table(inv_d);
-  const Potential pot = potential;  // a local copy: stores to the force rows cannot alias it
-  lane_sums<L, 1 + n_w> acc;
-  long contacts = 0;
-  // Forces on partners go out `defer` columns late: each partner update is a load and a store
-  // on the caller's matrix, and a partner met again a column later would otherwise wait for
-  // the whole arithmetic of the previous column before its load could read the stored value.
-  constexpr int defer = W > 1 ? 4 : 1;
-  [[maybe_unused]] tag ring_w[defer];
-  [[maybe_unused]] vec ring_x[defer], ring_y[defer], ring_z[defer];
-  [[maybe_unused]] long queued = 0;
-  const double* xr = pk.position_rows();
-  const index_type* first = pk.slice_begin();
-  const std::int32_t* columns = pk.columns();
-  const index_type n_slices = pk.slices();
-  for (index_type s = 0; s < n_slices; ++s) {
-    vec xi, yi, zi;
-    tag wi;
-    L::load_rows(xr + 4 * W * static_cast<std::ptrdiff_t>(s), xi, yi, zi, wi);
-    const tag ti = L::scale_tag(wi, classes);
-    vec fxi = L::zero(), fyi = L::zero(), fzi = L::zero();
-    const index_type end = first[s + 1];
-    for (index_type c = first[s]; c < end; ++c) {
-      const std::int32_t* slot = columns + W * static_cast<std::ptrdiff_t>(c);
-      if constexpr (W > 1) {
-        // partner rows lie far apart in memory at large N: fetch those a few columns ahead
-        const std::int32_t* ahead = slot + W * packed_pairs<Dim>::prefetch_distance;
-        for (int l = 0; l < W; ++l) __builtin_prefetch(xr + ahead[l], 0, 3);
-      }
-      vec xj, yj, zj;
-      tag tj;
-      L::load_rows(xr, slot, xj, yj, zj, tj);
-      vec dx = xi - xj, dy = yi - yj, dz = L::zero(), r2;
-      if constexpr (!Ghosts) {
-        vector_t<Dim, double> d;
-        d[0] = dx;
-        d[1] = dy;
-        if constexpr (Dim == 3) d[2] = zi - zj;
-        d = box.minimum_image(d);
-        dx = d[0];
-        dy = d[1];
-        if constexpr (Dim == 3) dz = d[2];
-        r2 = d.squaredNorm();
-      } else if constexpr (Dim == 3) {
-        dz = zi - zj;
-        r2 = L::fma(dz, dz, L::fma(dy, dy, dx * dx));
-      } else {
-        r2 = L::fma(dy, dy, dx * dx);
-      }
-      const tag pair_class = L::add_tags(ti, tj);
-      const typename L::mask in = L::less(r2, L::lookup(rc2_t, pair_class));
-      contacts += L::count(in);
-      const vec rinv = L::rsqrt(r2);
-      const pair_eval<vec> pe = pot.evaluate_rinv(r2, rinv, L::lookup(inv_d_t, pair_class));
-      if constexpr (e_on) acc[0] = acc[0] + L::select(in, pe.energy);
-      if constexpr (f_on || w_on) {
-        const vec f = L::select(in, pe.force_over_r);
-        const vec gx = f * dx, gy = f * dy;
-        const vec gz = Dim == 3 ? f * dz : L::zero();
-        if constexpr (f_on) {
-          fxi = fxi + gx;
-          fyi = fyi + gy;
-          if constexpr (Dim == 3) fzi = fzi + gz;
-          if constexpr (defer == 1) {
-            L::template sub_at<Dim>(forces, tj, gx, gy, gz);
-          } else {
-            const int q = static_cast<int>(queued++ % defer);
-            if (queued > defer) L::template sub_at<Dim>(forces, ring_w[q], ring_x[q], ring_y[q], ring_z[q]);
-            ring_w[q] = tj;
-            ring_x[q] = gx;
-            ring_y[q] = gy;
-            ring_z[q] = gz;
-          }
-        }
-        if constexpr (w_on) {
-          acc[1] = L::fma(gx, dx, acc[1]);
-          acc[2] = L::fma(gx, dy, acc[2]);
-          if constexpr (Dim == 3) {
-            acc[3] = L::fma(gx, dz, acc[3]);
-            acc[4] = L::fma(gy, dy, acc[4]);
-            acc[5] = L::fma(gy, dz, acc[5]);
-            acc[6] = L::fma(gz, dz, acc[6]);
-          } else {
-            acc[3] = L::fma(gy, dy, acc[3]);
-          }
-        }
-      }
-      acc.tick();
-    }
-    if constexpr (f_on) L::template add_at<Dim>(forces, wi, fxi, fyi, fzi);
-  }
-  if constexpr (f_on && defer > 1)
-    for (long k = queued > defer ? queued - defer : 0; k < queued; ++k) {
-      const int q = static_cast<int>(k % defer);
-      L::template sub_at<Dim>(forces, ring_w[q], ring_x[q], ring_y[q], ring_z[q]);
-    }
-  packed_totals out;
-  acc.value(out.sums);
-  out.contacts = static_cast<index_type>(contacts);
-  return out;
-}
-
-}  // namespace detail
 
 /// Energy landscape of frictionless soft spheres:
 ///   U = sum_{i<j} V(|r_ij|; D_ij),  D_ij = (D_i + D_j)/2,  r_ij the minimum image of r_i - r_j.
@@ -268,14 +114,15 @@ class scene {
     });
   }
 
-  /// Whether `compute` runs the packed kernel (double, a batched potential, at most two size
+  /// Whether `compute` runs the packed kernel (double, a batched contact potential, at most two size
   /// classes, a packable neighbor list, and SIMD lanes at compile time: AVX2 + FMA or AVX-512)
   /// rather than the generic loop over `for_each_interacting_pair`. Without SIMD the one-lane
   /// packed kernel computes the generic loop's very bits but about 15% slower (it copies the
   /// positions and evaluates every listed pair), so it only runs where JAMPACK_PACKED_SCALAR is
   /// defined: to exercise the packed layout in a build without SIMD (docs/performance.md).
   static constexpr bool packed_kernel =
-      std::is_same_v<scalar_type, double> && BatchedPairPotential<Potential> && ClassedDispersity<Sizes> &&
+      std::is_same_v<scalar_type, double> && BatchedPairPotential<Potential> && !PairPotentialWithContact<Potential> &&
+      ClassedDispersity<Sizes> &&
       PackedNeighborPolicy<Neighbors, Box> && (detail::native_lanes::width > 1 || detail::packed_scalar_enabled);
   /// The lanes the packed kernel runs on: avx512, avx2 or scalar (core/simd.hpp).
   static constexpr const char* kernel_name() noexcept {
@@ -316,7 +163,12 @@ class scene {
       } else {
         pe = m_potential.evaluate(sqrt(r2), dij);
       }
-      ++contacts;
+      if constexpr (PairPotentialWithContact<Potential>) {
+        const scalar_type c = m_potential.contact(dij);
+        contacts += r2 < c * c ? 1 : 0;
+      } else {
+        ++contacts;  // within the cutoff is in contact
+      }
       if constexpr (e_on) acc.add(0, pe.energy);
       if constexpr (f_on || w_on) {
         const vector_type fij = pe.force_over_r * d;
@@ -338,11 +190,7 @@ class scene {
     evaluation_type out;
     out.energy = sums[0];
     out.contacts = contacts;
-    if constexpr (w_on) {
-      int c = 1;
-      for (int a = 0; a < dim; ++a)
-        for (int b = a; b < dim; ++b) out.virial(a, b) = out.virial(b, a) = sums[static_cast<std::size_t>(c++)];
-    }
+    if constexpr (w_on) detail::unpack_virial<dim>(sums, out.virial);
     return out;
   }
 
@@ -385,11 +233,7 @@ class scene {
     out = evaluation_type{};
     out.energy = t.sums[0];
     out.contacts = t.contacts;
-    if constexpr (w_on) {
-      int c = 1;
-      for (int a = 0; a < dim; ++a)
-        for (int b = a; b < dim; ++b) out.virial(a, b) = out.virial(b, a) = t.sums[c++];
-    }
+    if constexpr (w_on) detail::unpack_virial<dim>(t.sums, out.virial);
     return true;
   }
 

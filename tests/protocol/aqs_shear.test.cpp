@@ -172,11 +172,12 @@ TEST_CASE_TEMPLATE("gamma_stress and gamma_isostatic are the first strains past 
   std::vector<double> z_nr;
   {
     auto q = jammed;
-    aqs_shear(q.scene, q.x, cg, conv, ap, constant_volume{}, [&](const auto& rec, auto&, auto&) {
+    const auto path = aqs_shear(q.scene, q.x, cg, conv, ap, constant_volume{}, [&](const auto& rec, auto&, auto&) {
       gammas.push_back(rec.gamma);
       sigmas.push_back(rec.observed.shear_stress);
       z_nr.push_back(rec.observed.contacts.z_nr);
     });
+    REQUIRE(path.status == minimize_status::converged);
   }
   REQUIRE(gammas.size() == 8);
   std::vector<S> sorted = sigmas;

@@ -82,7 +82,7 @@ TEST_CASE_TEMPLATE("isotropic_compression lands on phi_target exactly and the pr
   // a quench from a random start is fragile (its first compression steps rearrange it and can
   // lower P): compress it once to 0.665 first, so the measured path is a loading path
   auto p = random_bd_packing<S>(64, S(0.66), 3);
-  relax(p.scene, p.x, cg, conv);
+  REQUIRE(relax(p.scene, p.x, cg, conv).relaxation.converged());
   REQUIRE(isotropic_compression(p.scene, p.x, cg, conv, S(0.665), 1e-3).back().relaxation.converged());
   const S p0 = measure(p.scene, p.x).pressure;
   REQUIRE(p0 > 0);  // jammed at the start

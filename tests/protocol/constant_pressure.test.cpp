@@ -146,14 +146,14 @@ TEST_CASE_TEMPLATE("a pressure <= 0 is rejected with invalid_input naming the va
   const S v0 = p.scene.box().volume();
   fire minimizer;
   const auto conv = pressure_convergence<S>();
-  CHECK_THROWS_WITH_AS(relax(p.scene, p.x, minimizer, conv, constant_pressure<S>{S(-1e-3)}),
+  CHECK_THROWS_WITH_AS((void)relax(p.scene, p.x, minimizer, conv, constant_pressure<S>{S(-1e-3)}),
                        doctest::Contains("target pressure is -0.001"), invalid_input);
-  CHECK_THROWS_WITH_AS(relax(p.scene, p.x, minimizer, conv, constant_pressure<S>{S(0)}),
+  CHECK_THROWS_WITH_AS((void)relax(p.scene, p.x, minimizer, conv, constant_pressure<S>{S(0)}),
                        doctest::Contains("target pressure is 0"), invalid_input);
   aqs_parameters ap;
   ap.dgamma = 1e-3;
   ap.gamma_max = 2e-3;
-  CHECK_THROWS_WITH_AS(aqs_shear(p.scene, p.x, minimizer, conv, ap, constant_pressure<S>{S(-2)}),
+  CHECK_THROWS_WITH_AS((void)aqs_shear(p.scene, p.x, minimizer, conv, ap, constant_pressure<S>{S(-2)}),
                        doctest::Contains("target pressure is -2"), invalid_input);
   CHECK(p.scene.box().volume() == v0);
   // aqs_step shears before it builds the objective: the first step's affine strain is applied

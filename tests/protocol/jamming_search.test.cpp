@@ -36,7 +36,7 @@ const prepared<S>& prepared_at_jamming() {
     auto q = random_bd_packing<S>(64, S(0.60), 7);
     fire minimizer;
     const max_force_below conv{force_tolerance<S>()};
-    relax(q.scene, q.x, minimizer, conv);
+    REQUIRE(relax(q.scene, q.x, minimizer, conv).relaxation.converged());
     jamming_parameters jp;
     jp.dphi_min = 1e-5;
     jp.final_compress_energy = 1e-10;
@@ -124,7 +124,7 @@ TEST_CASE("phi_J of a 3D BD packing of 256 spheres lies in [0.63, 0.66]") {
   auto p = random_bd_packing<double>(256, 0.60, 7);
   fire minimizer;
   const max_force_below conv{1e-14};
-  relax(p.scene, p.x, minimizer, conv);
+  REQUIRE(relax(p.scene, p.x, minimizer, conv).relaxation.converged());
   jamming_parameters jp;
   jp.dphi_min = 1e-5;
   jp.final_cycle = false;
@@ -170,22 +170,22 @@ TEST_CASE("the jamming search rejects bad parameters and starts naming the value
   const max_force_below conv{};
   jamming_parameters jp;
   jp.phi_max = 0.45;  // the start (0.50) is above it
-  CHECK_THROWS_WITH_AS(jamming_search(p.scene, p.x, cg, conv, jp),
+  CHECK_THROWS_WITH_AS((void)jamming_search(p.scene, p.x, cg, conv, jp),
                        doctest::Contains("start packing fraction 0.5"), invalid_input);
   jp.phi_max = 1.5;
-  CHECK_THROWS_WITH_AS(jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("phi_max is 1.5"), invalid_input);
+  CHECK_THROWS_WITH_AS((void)jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("phi_max is 1.5"), invalid_input);
   jp = {};
   jp.dphi_min = 0;
-  CHECK_THROWS_WITH_AS(jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("dphi_min is 0"), invalid_input);
+  CHECK_THROWS_WITH_AS((void)jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("dphi_min is 0"), invalid_input);
   jp.dphi_min = -1e-6;
-  CHECK_THROWS_WITH_AS(jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("dphi_min is -"), invalid_input);
+  CHECK_THROWS_WITH_AS((void)jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("dphi_min is -"), invalid_input);
   jp = {};
   jp.dphi_start = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_WITH_AS(jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("dphi_start"), invalid_input);
+  CHECK_THROWS_WITH_AS((void)jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("dphi_start"), invalid_input);
   jp = {};
   jp.phi_min = 0.6;
   jp.phi_max = 0.55;
-  CHECK_THROWS_WITH_AS(jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("phi_min is 0.59999"), invalid_input);
+  CHECK_THROWS_WITH_AS((void)jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("phi_min is 0.59999"), invalid_input);
   // a start at or above 1 cannot even be set
   CHECK_THROWS_WITH_AS(set_packing_fraction(p.scene, p.x, 1.2), doctest::Contains("packing fraction is 1.2"),
                        invalid_input);

@@ -38,9 +38,9 @@ TEST_CASE("preparation refuses a hard-sphere density too dense to clear and an a
   const max_force_below conv{1e-14};
   preparation_parameters pp;
   pp.phi_hard_spheres = 0.75;  // far above jamming: overlaps cannot all be removed
-  CHECK_THROWS_WITH_AS(prepare_at_jamming(p.scene, p.x, minimizer, conv, pp, 5), doctest::Contains("0.75"), invalid_input);
+  CHECK_THROWS_WITH_AS((void)prepare_at_jamming(p.scene, p.x, minimizer, conv, pp, 5), doctest::Contains("0.75"), invalid_input);
   annealing_parameters ap;
   ap.phi = 0.40;  // below the start (0.50, or 0.75 where the refused preparation left it)
-  CHECK_THROWS_WITH_AS(anneal_by_cyclic_shear(p.scene, p.x, minimizer, conv, ap), doctest::Contains("annealing density 0.4"),
+  CHECK_THROWS_WITH_AS((void)anneal_by_cyclic_shear(p.scene, p.x, minimizer, conv, ap), doctest::Contains("annealing density 0.4"),
                        invalid_input);
 }

@@ -13,7 +13,7 @@
 
 namespace jampack {
 
-/// One diameter per particle, D_ij = (D_i + D_j)/2. Holds any list; `paper_distribution` draws
+/// One diameter per particle, D_ij = (D_i + D_j)/2. Holds any list; `paper_polydisperse` draws
 /// the paper's PD model.
 template <class Scalar = double>
 class polydisperse {
@@ -58,7 +58,7 @@ static_assert(SwappableDispersity<polydisperse<>>);
 
 /// Diameters drawn from P(D) ~ D^-3 on [D_min, D_min / ratio], by inversion of the cumulative
 /// distribution: D = (D_min^-2 - u (D_min^-2 - D_max^-2))^(-1/2), u uniform in [0, 1).
-/// The mean of this distribution is 2 D_min D_max / (D_min + D_max); `paper_distribution`
+/// The mean of this distribution is 2 D_min D_max / (D_min + D_max); `paper_polydisperse`
 /// chooses D_min so that it is 1. Deterministic for a seed (jampack's own generator).
 template <class Scalar = double>
 std::vector<Scalar> inverse_cube_diameters(index_type n, Scalar d_min, Scalar ratio, std::uint64_t seed) {

@@ -112,18 +112,4 @@ configuration_record<S> read_extended_xyz(const std::string& path) {
   return parse_extended_xyz<S>(detail::read_file(path), path);
 }
 
-/// Reads a configuration by extension: `.xyz` extended XYZ, anything else LAMMPS data.
-template <class S>
-configuration_record<S> read_configuration(const std::string& path) {
-  const bool xyz = path.size() >= 4 && path.compare(path.size() - 4, 4, ".xyz") == 0;
-  return xyz ? read_extended_xyz<S>(path) : read_lammps_data<S>(path);
-}
-
-template <class S>
-void write_configuration(const std::string& path, const configuration_record<S>& r) {
-  const bool xyz = path.size() >= 4 && path.compare(path.size() - 4, 4, ".xyz") == 0;
-  if (xyz) write_extended_xyz(path, r);
-  else write_lammps_data(path, r);
-}
-
 }  // namespace jampack

@@ -6,7 +6,9 @@
 /// add |P - P*| / P* < 1e-4.
 
 #include <cmath>
+#include <string>
 
+#include "../core/error.hpp"
 #include "../core/vector.hpp"
 #include "concepts.hpp"
 
@@ -99,6 +101,32 @@ static_assert(ConvergencePolicy<rms_force_below, detail::objective_archetype<dou
 static_assert(ConvergencePolicy<balanced_fraction_above, detail::objective_archetype<double>>);
 static_assert(ConvergencePolicy<pressure_within, detail::objective_archetype<double>>);
 static_assert(ConvergencePolicy<all_of<max_force_below, pressure_within>, detail::objective_archetype<double>>);
+
+/// A criterion chosen at run time, one type for all choices (programs instantiate each minimizer
+/// once): every component below ftol, or more than `fraction` of the particles with
+/// |f_i| <= ftol (the paper's FIRE criterion).
+struct runtime_convergence {
+  bool balanced = false;
+  double ftol = 1e-14;
+  double fraction = 0.995;
+  double balance_threshold() const noexcept { return ftol; }
+  template <Objective O>
+  bool operator()(const O& o) const {
+    return balanced ? balanced_fraction_above{ftol, fraction}(o) : max_force_below{ftol}(o);
+  }
+};
+static_assert(ConvergencePolicy<runtime_convergence, detail::objective_archetype<double>>);
+
+/// The criterion named "max-force" or "balanced" at tolerance ftol > 0; throws invalid_input
+/// naming a bad value.
+inline runtime_convergence convergence_named(const std::string& criterion, double ftol) {
+  runtime_convergence c;
+  if (criterion == "balanced") c.balanced = true;
+  else if (criterion != "max-force") detail::throw_invalid("convergence criterion is '", criterion, "'; choose max-force or balanced");
+  if (!(ftol > 0) || !std::isfinite(ftol)) detail::throw_invalid("force tolerance is ", ftol, "; it must be finite and > 0");
+  c.ftol = ftol;
+  return c;
+}
 
 /// Fill the residual measures of a result from an evaluated objective.
 template <Objective O, class Conv>

@@ -2,7 +2,8 @@
 /// \file
 /// Contacts, coordination number Z and the non-rattler coordination number Z_NR.
 ///
-/// A contact is a pair with r_ij < D_ij (an overlap: the pair carries force). A rattler is a
+/// A contact is a pair with r_ij < D_ij (an overlap: the pair carries force), or below the
+/// potential's own contact distance where it states one (potential/concepts.hpp). A rattler is a
 /// particle with fewer than d + 1 contacts; removing one lowers its partners' counts, so the
 /// removal is repeated until no particle below d + 1 is left (O'Hern et al. 2003). Then
 /// Z_NR = 2 (contacts among non-rattlers) / (number of non-rattlers), and Z = 2 N_c / N.
@@ -11,6 +12,8 @@
 #include <vector>
 
 #include "../core/config.hpp"
+#include "../core/vector.hpp"
+#include "../potential/concepts.hpp"
 
 namespace jampack {
 
@@ -71,7 +74,8 @@ template <class Scene>
 std::vector<std::pair<index_type, index_type>> contact_pairs(Scene& scene, const typename Scene::positions_type& x) {
   std::vector<std::pair<index_type, index_type>> pairs;
   scene.for_each_interacting_pair(x, [&](index_type i, index_type j, const auto&, auto r2, auto dij) {
-    if (r2 < dij * dij) pairs.emplace_back(i, j);
+    const auto c = contact_distance(scene.potential(), dij);
+    if (r2 < c * c) pairs.emplace_back(i, j);
   });
   return pairs;
 }

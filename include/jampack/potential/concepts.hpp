@@ -19,19 +19,41 @@ struct pair_eval {
   S force_over_r;
 };
 
-/// A pair potential with finite range. `evaluate(r, D)` and `stiffness(r, D)` (d2V/dr2) are
-/// called only for 0 < r < cutoff(D); the loop skips every pair beyond the cutoff before the
-/// square root, so outside the range the potential is exactly zero.
+/// A pair potential with finite range: what the scene's loops call. `evaluate(r, D)` is called
+/// only for 0 < r < cutoff(D); the loop skips every pair beyond the cutoff before the square
+/// root, so outside the range the potential is exactly zero. `name()` labels summaries.
 template <class P>
 concept PairPotential =
     std::is_trivially_copyable_v<P> && RealScalar<typename P::scalar_type> &&
     requires(const P& p, typename P::scalar_type r, typename P::scalar_type d) {
       { p.evaluate(r, d) } -> std::same_as<pair_eval<typename P::scalar_type>>;
-      { p.energy(r, d) } -> std::same_as<typename P::scalar_type>;
-      { p.stiffness(r, d) } -> std::same_as<typename P::scalar_type>;
       { p.cutoff(d) } -> std::same_as<typename P::scalar_type>;
       { P::name() } -> std::convertible_to<const char*>;
     };
+
+/// A pair potential that also gives V(r) alone and the pair stiffness d2V/dr2 (Hessians, linear
+/// response, the tests' finite differences); both are 0 beyond the cutoff.
+template <class P>
+concept PairPotentialWithCurvature = PairPotential<P> && requires(const P& p, typename P::scalar_type r, typename P::scalar_type d) {
+  { p.energy(r, d) } -> std::same_as<typename P::scalar_type>;
+  { p.stiffness(r, d) } -> std::same_as<typename P::scalar_type>;
+};
+
+/// A potential whose range reaches beyond contact (a soft tail, an attraction) states where
+/// contact is: `contact(D)`, the distance below which a pair counts as a contact for Z, Z_NR
+/// and the rattlers. Contact potentials (harmonic, Hertzian, power law) need not: for them
+/// contact is the cutoff D.
+template <class P>
+concept PairPotentialWithContact = PairPotential<P> && requires(const P& p, typename P::scalar_type d) {
+  { p.contact(d) } -> std::same_as<typename P::scalar_type>;
+};
+
+/// The contact distance of a pair of contact distance D (see PairPotentialWithContact).
+template <PairPotential P>
+constexpr typename P::scalar_type contact_distance(const P& p, typename P::scalar_type d) noexcept {
+  if constexpr (PairPotentialWithContact<P>) return p.contact(d);
+  else return p.cutoff(d);
+}
 
 /// A pair potential that also evaluates a pair from r^2, 1/r and 1/D: `evaluate_rinv(r2, rinv,
 /// inv_d)` returns what `evaluate(r, D)` returns, up to rounding. It is a template over the

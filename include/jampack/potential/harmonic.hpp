@@ -38,8 +38,8 @@ struct harmonic {
   constexpr Scalar stiffness(Scalar r, Scalar d) const noexcept { return r < d ? epsilon / (d * d) : Scalar(0); }
   constexpr Scalar cutoff(Scalar d) const noexcept { return d; }
 };
-static_assert(PairPotential<harmonic<double>>);
-static_assert(PairPotential<harmonic<long double>>);
+static_assert(PairPotentialWithCurvature<harmonic<double>>);
+static_assert(PairPotentialWithCurvature<harmonic<long double>>);
 static_assert(BatchedPairPotential<harmonic<double>> && BatchedPairPotential<harmonic<long double>>);
 
 }  // namespace jampack

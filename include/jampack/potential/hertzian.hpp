@@ -40,7 +40,7 @@ struct hertzian {
   }
   constexpr Scalar cutoff(Scalar d) const noexcept { return d; }
 };
-static_assert(PairPotential<hertzian<double>>);
-static_assert(PairPotential<hertzian<long double>>);
+static_assert(PairPotentialWithCurvature<hertzian<double>>);
+static_assert(PairPotentialWithCurvature<hertzian<long double>>);
 
 }  // namespace jampack

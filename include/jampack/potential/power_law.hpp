@@ -40,7 +40,7 @@ struct power_law {
   }
   constexpr Scalar cutoff(Scalar d) const noexcept { return d; }
 };
-static_assert(PairPotential<power_law<double>>);
-static_assert(PairPotential<power_law<long double>>);
+static_assert(PairPotentialWithCurvature<power_law<double>>);
+static_assert(PairPotentialWithCurvature<power_law<long double>>);
 
 }  // namespace jampack

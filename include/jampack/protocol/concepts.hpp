@@ -27,10 +27,10 @@ concept Ensemble = requires(const E& e, Scene& scene, typename Scene::positions_
   { e.convergence(conv) };
 };
 
-/// Called as observer(record, scene, x) after every step; null_observer costs nothing.
+/// Called as observer(record, scene, x) after every step (scene and x as the protocol holds
+/// them; an observer should not change them); null_observer costs nothing.
 template <class Obs, class Record, class Scene>
-concept Observer = is_null_observer_v<Obs> ||
-                   std::invocable<Obs&, const Record&, const Scene&, const typename Scene::positions_type&>;
+concept Observer = is_null_observer_v<Obs> || std::invocable<Obs&, const Record&, Scene&, typename Scene::positions_type&>;
 
 namespace detail {
 

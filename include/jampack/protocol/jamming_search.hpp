@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <string>
 
 #include "../core/error.hpp"
 #include "../minimize/result.hpp"
@@ -57,6 +59,30 @@ struct jamming_result {
   S first_failure_phi = std::numeric_limits<S>::quiet_NaN();
   S first_failure_max_force = std::numeric_limits<S>::quiet_NaN();
 };
+
+/// "status at phi ... with max_force ..." of a search's first failed minimization (empty if none).
+template <class S>
+std::string first_failure_text(const jamming_result<S>& r) {
+  if (r.failed_minimizations == 0) return {};
+  std::ostringstream why;
+  why.precision(10);
+  why << to_string(r.first_failure) << " at phi " << double(r.first_failure_phi) << " with max_force "
+      << double(r.first_failure_max_force);
+  return why.str();
+}
+
+/// The summary of a search as key/value pairs, emit(key, value) in order: phi_J, the final
+/// bracket, the minimizations, and the failed ones with the first failure (only if any).
+template <class S, class Emit>
+void summarize(const jamming_result<S>& r, const std::string& prefix, Emit&& emit) {
+  emit(prefix + "phi_J", double(r.phi_j));
+  emit(prefix + "bracket", std::to_string(double(r.phi_unjammed)) + " " + std::to_string(double(r.phi_jammed)));
+  emit(prefix + "minimizations", r.minimizations);
+  if (r.failed_minimizations) {
+    emit(prefix + "failed_minimizations", r.failed_minimizations);
+    emit(prefix + "first_failure", first_failure_text(r));
+  }
+}
 
 namespace detail {
 

@@ -6,6 +6,7 @@
 /// AQS at phi > phi_J, which unjams the packing, followed by the search for its phi_j > phi_J.
 
 #include <cstdint>
+#include <string>
 #include <utility>
 
 #include "../core/error.hpp"
@@ -120,6 +121,18 @@ template <class Scene, class M, class Conv>
   out.energy_per_particle = cyc.last.observed.energy_per_particle;
   out.unjammed = out.energy_per_particle < S(p.unjammed_energy);
   return out;
+}
+
+/// The summary of an annealing as key/value pairs, emit(key, value): phi_j of the annealed
+/// packing, the cycles run, the absorbing cycle (0: none), whether it unjammed, then the
+/// search's own lines under `prefix` + "annealed_".
+template <class S, class Emit>
+void summarize(const annealing_result<S>& r, const std::string& prefix, Emit&& emit) {
+  emit(prefix + "phi_j_annealed", double(r.jamming.phi_j));
+  emit(prefix + "anneal_cycles", r.cycles);
+  emit(prefix + "absorbing_cycle", r.absorbing_cycle);
+  emit(prefix + "anneal_unjammed", r.unjammed);
+  summarize(r.jamming, prefix + "annealed_", emit);
 }
 
 /// Mechanical annealing, whole: anneal_by_cyclic_shear, then the jamming search for the
