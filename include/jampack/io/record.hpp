@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,7 +18,9 @@
 #include "../core/error.hpp"
 #include "../core/vector.hpp"
 #include "../dispersity/bidisperse.hpp"
+#include "../dispersity/concepts.hpp"
 #include "../dispersity/polydisperse.hpp"
+#include "detail/text.hpp"
 
 namespace jampack {
 
@@ -33,6 +37,77 @@ struct configuration_record {
 
   index_type size() const noexcept { return static_cast<index_type>(diameters.size()); }
 };
+
+namespace detail {
+
+/// Limits that keep a box inside what lees_edwards_box computes with: the tilt reduction rounds
+/// strain * L_g / L_x to a 64-bit integer, so a strain whose tilt is more than 2^40 box lengths
+/// L_x is refused, and so is a box whose aspect ratio exceeds 2^20. No simulation comes near
+/// these; a file that does is garbage. (Coordinates are not limited: jampack's own files keep
+/// unwrapped positions, and the tests write values up to 1e30 on purpose.)
+inline constexpr double max_aspect_ratio = 0x1p20;
+inline constexpr double max_box_lengths = 0x1p40;
+
+template <class S>
+S longest_length(const configuration_record<S>& r) {
+  S l = r.lengths[0];
+  for (int k = 1; k < r.dim; ++k) l = std::max(l, r.lengths[static_cast<std::size_t>(k)]);
+  return l;
+}
+
+/// The box part of check_record: lengths, aspect ratio, tilt and strain.
+template <class S>
+void check_record_box(const configuration_record<S>& r) {
+  using std::abs;
+  using std::isfinite;
+  if (r.dim != 2 && r.dim != 3) throw_invalid("configuration dimension is ", r.dim, "; it must be 2 or 3");
+  S shortest = r.lengths[0];
+  for (int k = 0; k < r.dim; ++k) {
+    const S l = r.lengths[static_cast<std::size_t>(k)];
+    if (!(l >= std::numeric_limits<S>::min()) || !isfinite(l))
+      throw_invalid("box length along axis ", k, " is ", l, "; it must be finite and > 0 (a normal number)");
+    shortest = std::min(shortest, l);
+  }
+  if (longest_length(r) > S(max_aspect_ratio) * shortest)
+    throw_invalid("box lengths ", shortest, " and ", longest_length(r), " differ by more than a factor 2^20");
+  if (!isfinite(r.tilt)) throw_invalid("box tilt is ", r.tilt, "; it must be finite");
+  if (!isfinite(r.strain)) throw_invalid("strain is ", r.strain, "; it must be finite");
+  const S lg = r.lengths[static_cast<std::size_t>(r.dim - 1)];
+  if (!(abs(r.strain) <= S(max_box_lengths) * (r.lengths[0] / lg)))
+    throw_invalid("strain is ", r.strain, "; its tilt strain * L_g is more than 2^40 box lengths L_x");
+}
+
+}  // namespace detail
+
+/// Throws invalid_input unless the record is one that the writers can write and the readers read
+/// back to the same bits: dim 2 or 3; dim x N coordinates, N diameters and N types; finite box
+/// lengths > 0, tilt and strain; finite coordinates; finite diameters > 0; types >= 1; a sizes
+/// label of one word; and the box inside the limits of detail::max_box_lengths.
+/// The writers call it first, so no file is written that jampack would refuse to read, and the
+/// readers call it last.
+template <class S>
+void check_record(const configuration_record<S>& r) {
+  using std::isfinite;
+  if (r.dim != 2 && r.dim != 3) detail::throw_invalid("configuration dimension is ", r.dim, "; it must be 2 or 3");
+  const std::size_t n = r.diameters.size();
+  if (n > static_cast<std::size_t>(std::numeric_limits<index_type>::max()))
+    detail::throw_invalid("configuration holds ", n, " particles, more than jampack's limit of ", std::numeric_limits<index_type>::max());
+  if (r.coords.size() != static_cast<std::size_t>(r.dim) * n)
+    detail::throw_invalid("configuration has ", r.coords.size(), " coordinates for ", n, " particles in ", r.dim, "D (", r.dim, " each)");
+  if (r.types.size() != n) detail::throw_invalid("configuration has ", r.types.size(), " types for ", n, " particles");
+  detail::check_record_box(r);
+  for (std::size_t i = 0; i < r.coords.size(); ++i)
+    if (!isfinite(r.coords[i]))
+      detail::throw_invalid("coordinate ", i % static_cast<std::size_t>(r.dim), " of particle ", i / static_cast<std::size_t>(r.dim), " is ",
+                            r.coords[i], "; coordinates must be finite");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(r.diameters[i] > 0) || !isfinite(r.diameters[i]))
+      detail::throw_invalid("diameter of particle ", i, " is ", r.diameters[i], "; diameters must be finite and > 0");
+    if (r.types[i] < 1) detail::throw_invalid("type of particle ", i, " is ", r.types[i], "; types are 1, 2, ...");
+  }
+  if (!detail::is_label(r.sizes_label))
+    detail::throw_invalid("sizes label '", detail::shown(r.sizes_label), "' is not a word of letters, digits, '_', '-' and '.'");
+}
 
 /// Species for a list of diameters: with at most two distinct values, 1 for the smaller and 2
 /// for the larger (the LAMMPS convention for BD); otherwise 1 for all.
@@ -52,6 +127,8 @@ std::vector<int> species_of(const std::vector<S>& d, std::string* label = nullpt
 template <ShearableBoundary Box, class Sizes, class X>
 configuration_record<typename Box::scalar_type> make_record(const Box& box, const Sizes& sizes, const X& x) {
   using S = typename Box::scalar_type;
+  static_assert(Dispersity<Sizes>, "make_record needs a dispersity policy (monodisperse, bidisperse, polydisperse)");
+  sizes.check(static_cast<index_type>(x.cols()));  // sizes for every column of x, or invalid_input
   configuration_record<S> r;
   r.dim = Box::dim;
   for (int k = 0; k < Box::dim; ++k) r.lengths[static_cast<std::size_t>(k)] = box.lengths()[k];
@@ -81,6 +158,8 @@ lees_edwards_box<Dim, S> box_of(const configuration_record<S>& r) {
 template <int Dim, class S>
 positions_t<Dim, S> positions_of(const configuration_record<S>& r) {
   if (r.dim != Dim) detail::throw_invalid("the configuration is ", r.dim, "D but ", Dim, "D positions were asked for");
+  if (r.coords.size() != static_cast<std::size_t>(Dim) * r.diameters.size())
+    detail::throw_invalid("configuration has ", r.coords.size(), " coordinates for ", r.diameters.size(), " particles in ", Dim, "D");
   positions_t<Dim, S> x(Dim, r.size());
   for (index_type i = 0; i < r.size(); ++i)
     for (int k = 0; k < Dim; ++k) x(k, i) = r.coords[static_cast<std::size_t>(Dim * i + k)];
