@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "../core/assert.hpp"
 #include "../core/error.hpp"
 #include "../core/random.hpp"
 #include "concepts.hpp"
@@ -34,8 +35,15 @@ class polydisperse {
     }
   }
 
-  Scalar diameter(index_type i) const noexcept { return m_d[static_cast<std::size_t>(i)]; }
+  // Indices below size() are the caller's invariant: every entry point checks the sizes against
+  // N with check(n) (scene::check, make_record, box_for_packing_fraction), so these stay loads.
+  Scalar diameter(index_type i) const noexcept {
+    JAMPACK_ASSERT(i >= 0 && static_cast<std::size_t>(i) < m_d.size() && "polydisperse: particle index beyond the size list (call check(n))");
+    return m_d[static_cast<std::size_t>(i)];
+  }
   Scalar pair_diameter(index_type i, index_type j) const noexcept {
+    JAMPACK_ASSERT(i >= 0 && j >= 0 && static_cast<std::size_t>(std::max(i, j)) < m_d.size() &&
+                   "polydisperse: particle index beyond the size list (call check(n))");
     return Scalar(0.5) * (m_d[static_cast<std::size_t>(i)] + m_d[static_cast<std::size_t>(j)]);
   }
   Scalar max_diameter() const noexcept { return m_max; }
