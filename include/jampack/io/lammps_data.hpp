@@ -63,10 +63,19 @@ void write_lammps_data(const std::string& path, const configuration_record<S>& r
 
 namespace detail {
 
+/// The whitespace-separated words of a line up to its first '#' (a comment). Whitespace is the
+/// "C" locale's: what `std::istream >> std::string` skips, without a stream per line (the
+/// readers' hot loop).
 inline std::vector<std::string> split_words(const std::string& line) {
-  std::istringstream in(line.substr(0, line.find('#')));
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; };
+  const std::size_t end = std::min(line.find('#'), line.size());
   std::vector<std::string> w;
-  for (std::string t; in >> t;) w.push_back(t);
+  for (std::size_t p = 0; p < end;) {
+    while (p < end && space(line[p])) ++p;
+    const std::size_t b = p;
+    while (p < end && !space(line[p])) ++p;
+    if (p > b) w.emplace_back(line, b, p - b);
+  }
   return w;
 }
 
