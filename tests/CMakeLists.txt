@@ -6,6 +6,15 @@ target_compile_features(jampack_doctest_main PUBLIC cxx_std_20)
 
 # Tests run optimized (the physics checks relax real packings) but keep assertions on.
 set(JAMPACK_TEST_FLAGS -O2 -UNDEBUG)
+# JAMPACK_SANITIZE: the same suite under AddressSanitizer and UndefinedBehaviorSanitizer. -O1
+# keeps the physics tests fast enough for CI while the reports keep their line numbers (-g);
+# every finding aborts the test (-fno-sanitize-recover), so a clean run means no finding at all.
+set(JAMPACK_SANITIZE_FLAGS)
+if(JAMPACK_SANITIZE)
+  set(JAMPACK_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  set(JAMPACK_TEST_FLAGS -O1 -g -UNDEBUG ${JAMPACK_SANITIZE_FLAGS})
+  target_compile_options(jampack_doctest_main PRIVATE -O1 -g ${JAMPACK_SANITIZE_FLAGS})
+endif()
 
 # jampack_add_test(<name> <source> [extra flags...]): one executable and one CTest test per
 # test file.
@@ -14,7 +23,12 @@ function(jampack_add_test name src)
   target_link_libraries(${name} PRIVATE jampack::jampack doctest::doctest)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${JAMPACK_WARNINGS} ${JAMPACK_TEST_FLAGS} ${ARGN})
+  target_link_options(${name} PRIVATE ${JAMPACK_SANITIZE_FLAGS})
   add_test(NAME ${name} COMMAND ${name})
+  if(JAMPACK_SANITIZE)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  endif()
 endfunction()
 
 file(GLOB_RECURSE JAMPACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp)
