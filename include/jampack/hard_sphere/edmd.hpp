@@ -1,0 +1,643 @@
+#pragma once
+/// \file
+/// Event-driven molecular dynamics of hard spheres (Alder and Wainwright 1959; the cell and
+/// calendar scheme of Rapaport, "The Art of Molecular Dynamics Simulation", and Isobe 1999),
+/// with Lubachevsky-Stillinger growth (Lubachevsky and Stillinger 1990) and an Andersen
+/// thermostat (Andersen 1980).
+///
+/// Units: m = 1, k_B = 1, temperature T (default 1). Particles fly freely between events; each
+/// stores its position at its own last event time (lazy update), so an event touches only the
+/// particles it involves. Events: pair collisions, crossings of cell walls (cells at least
+/// D_max wide, at least 4 per axis, so every pair that can touch before either leaves its cell
+/// sits in adjacent cells and the minimum image is the colliding image), Andersen kicks and
+/// cell rebuilds when growing spheres outgrow the cells. One pending event per particle in an
+/// indexed calendar (EventCalendar); an event whose partner collided since it was predicted is
+/// recognised by the partner's collision count and re-predicted.
+///
+/// Measured on the fly (edmd_statistics): the reduced pressure from the collision virial,
+///   beta P / rho = P V / (N k T) = 1 + sum_coll r_ij . dp_i / (2 integral K dt),
+/// with kT = 2<K>/(d N) (the kinetic temperature, averaged over the run), r_ij . dp_i = D_ij q
+/// >= 0 per collision (q the impulse); the collision rate per particle 2 N_coll / (N t) and the
+/// mean free time, its inverse.
+///
+/// Thermostat: Andersen. At Poisson times of rate nu N a particle chosen at random gets a new
+/// velocity from the Maxwell-Boltzmann distribution at T. This samples the canonical ensemble
+/// exactly for any nu > 0 (the kicks are a Gibbs step on the momenta); nu = 0 is NVE.
+/// Lubachevsky-Stillinger compression heats the system (collisions with growing spheres add
+/// kinetic energy q a each), so growing runs also rescale all velocities to T every
+/// `rescale_every` collisions per particle: that is a compression protocol, not an ensemble.
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "../core/error.hpp"
+#include "../core/random.hpp"
+#include "collision.hpp"
+#include "event_calendar.hpp"
+#include "system.hpp"
+
+namespace jampack {
+
+struct edmd_parameters {
+  double temperature = 1;     ///< k_B T of the initial velocities and of the thermostat
+  double andersen_rate = 0;   ///< nu: kicks per particle per unit time (0: NVE, no thermostat)
+  double growth_rate = 0;     ///< g: D_i(t) = D_i(0) (1 + g t) during run(); 0: fixed sizes
+  double rescale_every = 20;  ///< with growth: rescale velocities to T every this many collisions per particle
+  std::uint64_t seed = 1;
+  bool draw_velocities = true;  ///< Maxwell-Boltzmann at T with zero total momentum; else all zero (set them)
+};
+
+enum class edmd_status {
+  time_reached,
+  collisions_reached,
+  packing_fraction_reached,  ///< growth reached stop.packing_fraction
+  pressure_reached,          ///< a window's beta P / rho reached stop.reduced_pressure
+  overlap,                   ///< r_ij / D_ij fell below 1 - 1e-12: a bug or a corrupted state
+  box_too_small,             ///< growing spheres left fewer than 4 cells per axis
+};
+
+constexpr const char* to_string(edmd_status s) noexcept {
+  switch (s) {
+    case edmd_status::time_reached: return "time_reached";
+    case edmd_status::collisions_reached: return "collisions_reached";
+    case edmd_status::packing_fraction_reached: return "packing_fraction_reached";
+    case edmd_status::pressure_reached: return "pressure_reached";
+    case edmd_status::overlap: return "overlap";
+    case edmd_status::box_too_small: return "box_too_small";
+  }
+  return "unknown";
+}
+
+/// When run() stops: the first condition met.
+struct edmd_stop {
+  double time = std::numeric_limits<double>::infinity();  ///< simulated time of this run
+  long collisions = LONG_MAX;                             ///< collisions of this run
+  double packing_fraction = std::numeric_limits<double>::infinity();  ///< with growth
+  double reduced_pressure = std::numeric_limits<double>::infinity();  ///< window value of beta P / rho
+  long pressure_window = 0;  ///< collisions per pressure window (0: 10 N)
+};
+
+struct edmd_statistics {
+  long collisions = 0;
+  long cell_crossings = 0;
+  long stale_events = 0;
+  long thermostat_kicks = 0;
+  double time = 0;              ///< simulated time
+  double virial = 0;            ///< sum over collisions of r_ij . dp_i (= D_ij q)
+  double kinetic_integral = 0;  ///< integral of K dt
+  double wall_seconds = 0;
+  index_type n = 0;
+
+  double reduced_pressure() const noexcept { return kinetic_integral > 0 ? 1 + virial / (2 * kinetic_integral) : 1; }
+  /// Collisions per particle per unit time (each collision involves two particles).
+  double collision_rate() const noexcept { return time > 0 ? 2.0 * double(collisions) / (double(n) * time) : 0; }
+  double mean_free_time() const noexcept {
+    const double r = collision_rate();
+    return r > 0 ? 1 / r : std::numeric_limits<double>::infinity();
+  }
+  double collisions_per_second() const noexcept { return wall_seconds > 0 ? double(collisions) / wall_seconds : 0; }
+  edmd_statistics since(const edmd_statistics& before) const noexcept {
+    edmd_statistics d = *this;
+    d.collisions -= before.collisions;
+    d.cell_crossings -= before.cell_crossings;
+    d.stale_events -= before.stale_events;
+    d.thermostat_kicks -= before.thermostat_kicks;
+    d.time -= before.time;
+    d.virial -= before.virial;
+    d.kinetic_integral -= before.kinetic_integral;
+    d.wall_seconds -= before.wall_seconds;
+    return d;
+  }
+};
+
+struct edmd_result {
+  edmd_status status = edmd_status::time_reached;
+  edmd_statistics run;              ///< this run only
+  double window_pressure = 0;       ///< beta P / rho of the last complete window (0 if none)
+  double min_gap_ratio = 0;         ///< smallest r_ij / D_ij at the end (cell search)
+  bool ok() const noexcept { return status != edmd_status::overlap && status != edmd_status::box_too_small; }
+};
+
+/// EDMD driver over a hard_sphere_system, which it reads at construction (and at load()) and
+/// writes back, synchronised, at the end of every run(). Velocities, local times, cells and the
+/// calendar live here.
+template <int Dim, class S = double, EventCalendar Calendar = binary_heap_calendar<S>>
+class edmd {
+ public:
+  using system_type = hard_sphere_system<Dim, S>;
+  using vector_type = vector_t<Dim, S>;
+
+  /// Throws invalid_input on an overlapping start, a box narrower than 4 largest diameters, or
+  /// bad parameters.
+  edmd(system_type& sys, const edmd_parameters& p = {}) : m_sys(sys), m_p(p), m_rng(p.seed) {
+    using std::isfinite;
+    if (!(p.temperature > 0) || !isfinite(p.temperature)) detail::throw_invalid("EDMD temperature is ", p.temperature, "; it must be > 0");
+    if (!(p.andersen_rate >= 0) || !isfinite(p.andersen_rate)) detail::throw_invalid("Andersen rate is ", p.andersen_rate, "; it must be >= 0");
+    if (!(p.growth_rate >= 0) || !isfinite(p.growth_rate)) detail::throw_invalid("growth rate is ", p.growth_rate, "; it must be >= 0");
+    if (!(p.rescale_every > 0)) detail::throw_invalid("rescale_every is ", p.rescale_every, "; it must be > 0");
+    const auto n = static_cast<std::size_t>(sys.size());
+    m_p_.resize(n);
+    for (auto& q : m_p_) q.v.fill(S(0));
+    if (p.draw_velocities) {
+      std::array<double, Dim> mean{};
+      for (auto& q : m_p_)
+        for (int k = 0; k < Dim; ++k) { q.v[k] = S(m_rng.normal()); mean[k] += double(q.v[k]) / double(n); }
+      double k2 = 0;
+      for (auto& q : m_p_)
+        for (int k = 0; k < Dim; ++k) { q.v[k] -= S(mean[k]); k2 += double(q.v[k] * q.v[k]); }
+      // K = d N T / 2 exactly: the run starts at its target temperature
+      const S f = S(std::sqrt(double(Dim) * double(n) * p.temperature / k2));
+      for (auto& q : m_p_) for (int k = 0; k < Dim; ++k) q.v[k] *= f;
+    }
+    load();
+  }
+
+  /// Re-read positions and diameters from the system (after MC moved or swapped them), keeping
+  /// the velocities. Throws invalid_input on an overlap or a box too small for the cells.
+  void load() {
+    const S ratio = m_sys.min_gap_ratio();
+    if (ratio < S(1 - hard_sphere_overlap_tolerance))
+      detail::throw_invalid("hard-sphere configuration has an overlap: min r_ij/D_ij = ", ratio);
+    m_sys.wrap();
+    for (index_type i = 0; i < m_sys.size(); ++i) {
+      auto& q = m_p_[static_cast<std::size_t>(i)];
+      for (int k = 0; k < Dim; ++k) q.r[k] = m_sys.positions()(k, i);
+      q.t = 0;
+      q.d0 = m_sys.diameter(i);
+    }
+    m_dmax0 = m_sys.max_diameter();
+    m_now = 0;
+    m_scale_rate = 0;
+    m_min_ratio = std::numeric_limits<S>::infinity();
+    m_K = kinetic_energy_now();
+    if (!build_cells()) detail::throw_invalid("box width ", m_sys.box().min_width(), " holds fewer than 4 cells of the largest diameter ", m_dmax0);
+  }
+
+  const edmd_parameters& parameters() const noexcept { return m_p; }
+  void set_andersen_rate(double nu) {
+    if (!(nu >= 0)) detail::throw_invalid("Andersen rate is ", nu, "; it must be >= 0");
+    m_p.andersen_rate = nu;
+  }
+  void set_growth_rate(double g) {
+    if (!(g >= 0)) detail::throw_invalid("growth rate is ", g, "; it must be >= 0");
+    m_p.growth_rate = g;
+  }
+  const edmd_statistics& statistics() const noexcept { return m_stats; }
+  void reset_statistics() noexcept { m_stats = {}; m_stats.n = m_sys.size(); }
+  system_type& system() noexcept { return m_sys; }
+
+  /// Velocities (Dim x N) and their replacement (e.g. reversed, for time reversal). Valid between runs.
+  positions_t<Dim, S> velocities() const {
+    positions_t<Dim, S> v(Dim, m_sys.size());
+    for (index_type i = 0; i < m_sys.size(); ++i)
+      for (int k = 0; k < Dim; ++k) v(k, i) = m_p_[static_cast<std::size_t>(i)].v[k];
+    return v;
+  }
+  void set_velocities(const positions_t<Dim, S>& v) {
+    if (v.cols() != m_sys.size()) detail::throw_invalid("velocities hold ", v.cols(), " particles, the system ", m_sys.size());
+    for (index_type i = 0; i < m_sys.size(); ++i)
+      for (int k = 0; k < Dim; ++k) m_p_[static_cast<std::size_t>(i)].v[k] = v(k, i);
+    load();
+  }
+  S kinetic_energy() const noexcept { return kinetic_energy_now(); }
+  vector_type total_momentum() const noexcept {
+    vector_type p = vector_type::Zero();
+    for (const auto& q : m_p_) for (int k = 0; k < Dim; ++k) p[k] += q.v[k];
+    return p;
+  }
+
+  /// Run until the first stop condition; afterwards the system holds the synchronised positions
+  /// and (grown) diameters.
+  edmd_result run(const edmd_stop& stop) {
+    using clock = std::chrono::steady_clock;
+    const auto wall0 = clock::now();
+    const edmd_statistics before = m_stats;
+    m_stats.n = m_sys.size();
+    const index_type n = m_sys.size();
+    edmd_result out;
+    // growth: dD_i/dt = g D_i(start of run), i.e. D_i(t) = d0_i (1 + m_scale_rate t) from here;
+    // the pending predictions were made for the previous rate
+    if (m_scale_rate != S(m_p.growth_rate) || !m_cells_ok) {
+      m_scale_rate = S(m_p.growth_rate);
+      if (!build_cells()) {
+        out.status = edmd_status::box_too_small;
+        return finish(out, before, wall0);
+      }
+    }
+    S t_end = S(stop.time);
+    bool phi_goal = false;
+    if (m_scale_rate > 0 && std::isfinite(stop.packing_fraction)) {
+      const S phi0 = m_sys.packing_fraction();
+      if (!(S(stop.packing_fraction) > phi0)) {
+        out.status = edmd_status::packing_fraction_reached;
+        return finish(out, before, wall0);
+      }
+      const S t_phi = (std::pow(S(stop.packing_fraction) / phi0, S(1) / S(Dim)) - 1) / m_scale_rate;
+      if (t_phi <= t_end) { t_end = t_phi; phi_goal = true; }
+    }
+    const long window = stop.pressure_window > 0 ? stop.pressure_window : 10L * n;
+    edmd_statistics window_start = m_stats;
+    const long rescale_collisions = m_scale_rate > 0 ? std::max(1L, static_cast<long>(m_p.rescale_every * double(n) / 2)) : LONG_MAX;
+    long next_rescale = m_stats.collisions + rescale_collisions;
+    schedule_thermostat();
+    schedule_rebuild();
+    const long collisions_end = stop.collisions == LONG_MAX ? LONG_MAX : before.collisions + stop.collisions;
+    for (;;) {
+      const index_type i = m_cal.top();
+      const S t_ev = m_cal.top_time();
+      const S t_special = std::min({t_end, m_t_thermo, m_t_rebuild});
+      if (t_special <= t_ev) {
+        if (t_special == t_end) {
+          advance_clock(t_end);
+          out.status = phi_goal ? edmd_status::packing_fraction_reached : edmd_status::time_reached;
+          break;
+        }
+        if (t_special == m_t_rebuild) {
+          advance_clock(m_t_rebuild);
+          t_end -= m_now;  // rebase() moves the time origin to now
+          m_t_thermo -= m_now;
+          rebase();
+          if (!build_cells()) { out.status = edmd_status::box_too_small; break; }
+          schedule_rebuild();
+          continue;
+        }
+        advance_clock(m_t_thermo);
+        kick(static_cast<index_type>(m_rng.below(static_cast<std::uint64_t>(n))));
+        schedule_thermostat();
+        continue;
+      }
+      advance_clock(t_ev);
+      auto& pi = m_p_[static_cast<std::size_t>(i)];
+      auto& ev = m_ev[static_cast<std::size_t>(i)];
+      if (ev.t_coll <= ev.t_cross) {
+        const index_type j = ev.partner;
+        if (m_count[static_cast<std::size_t>(j)] != ev.partner_count) {
+          ++m_stats.stale_events;
+          move_to_now(pi);
+          predict_all(i);
+          continue;
+        }
+        collide_pair(i, j);
+        if (m_min_ratio < S(1 - hard_sphere_overlap_tolerance)) { out.status = edmd_status::overlap; break; }
+        if (m_stats.collisions >= collisions_end) { out.status = edmd_status::collisions_reached; break; }
+        if (m_stats.collisions - window_start.collisions >= window) {
+          out.window_pressure = m_stats.since(window_start).reduced_pressure();
+          window_start = m_stats;
+          if (out.window_pressure >= stop.reduced_pressure) { out.status = edmd_status::pressure_reached; break; }
+        }
+        if (m_stats.collisions >= next_rescale) {
+          rescale_velocities();
+          next_rescale = m_stats.collisions + rescale_collisions;
+        }
+      } else {
+        cross(i);
+      }
+    }
+    synchronize();
+    out.min_gap_ratio = double(m_sys.min_gap_ratio());
+    if (out.min_gap_ratio < 1 - hard_sphere_overlap_tolerance) out.status = edmd_status::overlap;
+    return finish(out, before, wall0);
+  }
+
+  /// Advance every particle to the present, write positions and current diameters into the
+  /// system and restart the clock there (all local times 0). Called by run().
+  void synchronize() {
+    rebase();
+    for (index_type i = 0; i < m_sys.size(); ++i) {
+      const auto& q = m_p_[static_cast<std::size_t>(i)];
+      for (int k = 0; k < Dim; ++k) m_sys.positions()(k, i) = q.r[k];
+      m_sys.diameters()[static_cast<std::size_t>(i)] = q.d0;
+    }
+    build_cells();  // false (box too small for grown spheres): the next run() says box_too_small
+  }
+
+ private:
+  struct particle {
+    std::array<S, Dim> r;  ///< position at local time t
+    S t;
+    std::array<S, Dim> v;
+    S d0;                  ///< diameter at time 0 of the clock
+  };
+  struct event {
+    S t_coll;
+    S t_cross;
+    index_type partner;
+    int cross;  ///< 2 axis + (1 if moving up)
+    std::uint64_t partner_count;
+  };
+
+  edmd_result finish(edmd_result& out, const edmd_statistics& before, std::chrono::steady_clock::time_point wall0) {
+    m_stats.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    out.run = m_stats.since(before);
+    if (out.min_gap_ratio == 0) out.min_gap_ratio = double(m_sys.min_gap_ratio());
+    return out;
+  }
+
+  S kinetic_energy_now() const noexcept {
+    S k2 = 0;
+    for (const auto& q : m_p_) for (int k = 0; k < Dim; ++k) k2 += q.v[k] * q.v[k];
+    return k2 / 2;
+  }
+  S growth_factor(S t) const noexcept { return S(1) + m_scale_rate * t; }
+
+  void advance_clock(S t) noexcept {
+    const S dt = t - m_now;
+    m_stats.time += double(dt);
+    m_stats.kinetic_integral += double(m_K * dt);
+    m_now = t;
+  }
+  void move_to_now(particle& q) const noexcept {
+    const S dt = m_now - q.t;
+    for (int k = 0; k < Dim; ++k) q.r[k] += q.v[k] * dt;
+    q.t = m_now;
+  }
+
+  /// All particles to now, diameters grown to now, clock origin moved to now.
+  void rebase() {
+    const S f = growth_factor(m_now);
+    for (auto& q : m_p_) {
+      move_to_now(q);
+      q.t = 0;
+      q.d0 *= f;
+    }
+    // keep dD/dt constant: D = d0' (1 + g' t') with g' = g / (1 + g t_now)
+    m_scale_rate = m_scale_rate / f;
+    m_dmax0 *= f;
+    m_now = 0;
+  }
+
+  // ---- cells -------------------------------------------------------------------------------
+  bool build_cells() {
+    const auto& l = m_sys.box().lengths();
+    int total = 1;
+    // cells at least D_max (1 + 1e-6) wide; the rebuild fires when D_max (1 + 1e-9) reaches the
+    // width, so a rebuild always drops a cell (no rebuild loop) and no pair ever outgrows a cell
+    const S width_needed = m_dmax0 * growth_factor(m_now) * S(1 + 1e-6);
+    for (int k = 0; k < Dim; ++k) {
+      m_nc[k] = static_cast<int>(std::floor(l[k] / width_needed));
+      if (m_nc[k] < 4) return m_cells_ok = false;
+      m_w[k] = l[k] / S(m_nc[k]);
+      m_l[k] = l[k];
+      total *= m_nc[k];
+    }
+    const auto n = m_p_.size();
+    m_head.assign(static_cast<std::size_t>(total), -1);
+    m_next.assign(n, -1);
+    m_prev.assign(n, -1);
+    m_cell.assign(n, 0);
+    m_cc.assign(n, {});
+    m_count.assign(n, 0);
+    m_ev.assign(n, event{});
+    for (std::size_t i = 0; i < n; ++i) {
+      auto& q = m_p_[i];
+      move_to_now(q);
+      for (int k = 0; k < Dim; ++k) {
+        q.r[k] -= m_l[k] * std::floor(q.r[k] / m_l[k]);
+        if (q.r[k] >= m_l[k]) q.r[k] -= m_l[k];
+        m_cc[i][k] = std::min(m_nc[k] - 1, std::max(0, static_cast<int>(q.r[k] / m_w[k])));
+      }
+      insert(static_cast<index_type>(i), flat(m_cc[i]));
+    }
+    m_cal.reset(static_cast<index_type>(n));
+    for (std::size_t i = 0; i < n; ++i) predict_all(static_cast<index_type>(i));
+    return m_cells_ok = true;
+  }
+  int flat(const std::array<int, Dim>& c) const noexcept {
+    int f = c[Dim - 1];
+    for (int k = Dim - 2; k >= 0; --k) f = f * m_nc[k] + c[k];
+    return f;
+  }
+  void insert(index_type i, int c) noexcept {
+    const auto si = static_cast<std::size_t>(i);
+    m_cell[si] = c;
+    m_prev[si] = -1;
+    m_next[si] = m_head[static_cast<std::size_t>(c)];
+    if (m_next[si] >= 0) m_prev[static_cast<std::size_t>(m_next[si])] = i;
+    m_head[static_cast<std::size_t>(c)] = i;
+  }
+  void remove(index_type i) noexcept {
+    const auto si = static_cast<std::size_t>(i);
+    if (m_prev[si] >= 0) m_next[static_cast<std::size_t>(m_prev[si])] = m_next[si];
+    else m_head[static_cast<std::size_t>(m_cell[si])] = m_next[si];
+    if (m_next[si] >= 0) m_prev[static_cast<std::size_t>(m_next[si])] = m_prev[si];
+  }
+
+  // ---- prediction --------------------------------------------------------------------------
+  /// Earliest collision of i (at now) with the particles of cell c; updates best/partner.
+  void scan_cell(index_type i, int c, S& best, index_type& partner) noexcept {
+    const particle& pi = m_p_[static_cast<std::size_t>(i)];
+    const S f = growth_factor(m_now);
+    const S g = m_scale_rate;
+    for (index_type j = m_head[static_cast<std::size_t>(c)]; j >= 0; j = m_next[static_cast<std::size_t>(j)]) {
+      if (j == i) continue;
+      const particle& pj = m_p_[static_cast<std::size_t>(j)];
+      const S dtj = m_now - pj.t;
+      S b = 0, dr2 = 0, v2 = 0;
+      for (int k = 0; k < Dim; ++k) {
+        S d = pi.r[k] - (pj.r[k] + pj.v[k] * dtj);
+        // |d| <= L here (both positions lie in [0, L] up to round-off): one shift is the image
+        if (d > S(0.5) * m_l[k]) d -= m_l[k];
+        else if (d < S(-0.5) * m_l[k]) d += m_l[k];
+        const S u = pi.v[k] - pj.v[k];
+        b += d * u;
+        dr2 += d * d;
+        v2 += u * u;
+      }
+      const S sigma0 = S(0.5) * (pi.d0 + pj.d0);
+      const S sigma = sigma0 * f, a = sigma0 * g;
+      const S c2 = dr2 - sigma * sigma;
+      if (c2 < S(0)) {
+        using std::sqrt;
+        m_min_ratio = std::min(m_min_ratio, sqrt(dr2) / sigma);
+      }
+      if (b - sigma * a >= S(0) && v2 >= a * a && c2 > S(0)) continue;  // receding, and growth cannot catch up
+      const S tau = collision_time<S>(b, v2, c2, sigma, a);
+      if (m_now + tau < best) { best = m_now + tau; partner = j; }
+    }
+  }
+  S crossing_time(index_type i, int& which) const noexcept {
+    const particle& q = m_p_[static_cast<std::size_t>(i)];
+    const auto& c = m_cc[static_cast<std::size_t>(i)];
+    S best = std::numeric_limits<S>::infinity();
+    which = 0;
+    for (int k = 0; k < Dim; ++k) {
+      S t;
+      if (q.v[k] > 0) t = (S(c[k] + 1) * m_w[k] - q.r[k]) / q.v[k];
+      else if (q.v[k] < 0) t = (S(c[k]) * m_w[k] - q.r[k]) / q.v[k];
+      else continue;
+      if (t < 0) t = 0;
+      if (t < best) { best = t; which = 2 * k + (q.v[k] > 0 ? 1 : 0); }
+    }
+    return q.t + best;
+  }
+  /// Visits the 3^Dim cells around i's cell (with `layer` >= 0: only the slab of them on side
+  /// `layer` = 2 axis + up, the cells just entered by a crossing).
+  template <class Visit>
+  void for_each_neighbor_cell(index_type i, int layer, Visit&& visit) const noexcept {
+    const auto& c = m_cc[static_cast<std::size_t>(i)];
+    std::array<std::array<int, 3>, Dim> opts;
+    std::array<int, Dim> count;
+    for (int k = 0; k < Dim; ++k) {
+      if (layer >= 0 && layer / 2 == k) {
+        const int ck = c[k] + ((layer & 1) ? 1 : -1);
+        opts[k][0] = (ck + m_nc[k]) % m_nc[k];
+        count[k] = 1;
+      } else {
+        opts[k][0] = (c[k] - 1 + m_nc[k]) % m_nc[k];
+        opts[k][1] = c[k];
+        opts[k][2] = (c[k] + 1) % m_nc[k];
+        count[k] = 3;
+      }
+    }
+    if constexpr (Dim == 3) {
+      for (int a = 0; a < count[2]; ++a)
+        for (int b = 0; b < count[1]; ++b)
+          for (int e = 0; e < count[0]; ++e) visit((opts[2][a] * m_nc[1] + opts[1][b]) * m_nc[0] + opts[0][e]);
+    } else {
+      for (int b = 0; b < count[1]; ++b)
+        for (int e = 0; e < count[0]; ++e) visit(opts[1][b] * m_nc[0] + opts[0][e]);
+    }
+  }
+  void predict_all(index_type i) noexcept {
+    auto& ev = m_ev[static_cast<std::size_t>(i)];
+    S best = std::numeric_limits<S>::infinity();
+    index_type partner = -1;
+    for_each_neighbor_cell(i, -1, [&](int c) { scan_cell(i, c, best, partner); });
+    set_event(i, best, partner);
+    ev.t_cross = crossing_time(i, ev.cross);
+    m_cal.update(i, std::min(ev.t_coll, ev.t_cross));
+  }
+  void set_event(index_type i, S t, index_type partner) noexcept {
+    auto& ev = m_ev[static_cast<std::size_t>(i)];
+    ev.t_coll = t;
+    ev.partner = partner;
+    ev.partner_count = partner >= 0 ? m_count[static_cast<std::size_t>(partner)] : 0;
+  }
+
+  // ---- events ------------------------------------------------------------------------------
+  void collide_pair(index_type i, index_type j) noexcept {
+    auto& pi = m_p_[static_cast<std::size_t>(i)];
+    auto& pj = m_p_[static_cast<std::size_t>(j)];
+    move_to_now(pi);
+    move_to_now(pj);
+    const S sigma0 = S(0.5) * (pi.d0 + pj.d0);
+    const S sigma = sigma0 * growth_factor(m_now), a = sigma0 * m_scale_rate;
+    S dr[Dim], vn = 0, r2 = 0;
+    for (int k = 0; k < Dim; ++k) {
+      S d = pi.r[k] - pj.r[k];
+      if (d > S(0.5) * m_l[k]) d -= m_l[k];
+      else if (d < S(-0.5) * m_l[k]) d += m_l[k];
+      dr[k] = d;
+      r2 += d * d;
+    }
+    using std::sqrt;
+    const S r = sqrt(r2);  // = sigma up to round-off; the true normal uses r
+    m_min_ratio = std::min(m_min_ratio, r / sigma);
+    for (int k = 0; k < Dim; ++k) vn += (pi.v[k] - pj.v[k]) * dr[k] / r;
+    const S q = a - vn;  // impulse on i along n = r_ij / r (>= 0 for an approaching pair)
+    for (int k = 0; k < Dim; ++k) {
+      pi.v[k] += q * dr[k] / r;
+      pj.v[k] -= q * dr[k] / r;
+    }
+    m_K += q * a;  // exact: 0.5 (|v_i'|^2 + |v_j'|^2 - |v_i|^2 - |v_j|^2) = q (vn + q) = q a
+    m_stats.virial += double(sigma * q);
+    ++m_stats.collisions;
+    ++m_count[static_cast<std::size_t>(i)];
+    ++m_count[static_cast<std::size_t>(j)];
+    predict_all(i);
+    predict_all(j);
+  }
+  void cross(index_type i) noexcept {
+    ++m_stats.cell_crossings;
+    auto& q = m_p_[static_cast<std::size_t>(i)];
+    auto& ev = m_ev[static_cast<std::size_t>(i)];
+    move_to_now(q);
+    const int k = ev.cross / 2;
+    const bool up = (ev.cross & 1) != 0;
+    auto& c = m_cc[static_cast<std::size_t>(i)];
+    remove(i);
+    if (up) {
+      if (++c[k] == m_nc[k]) { c[k] = 0; q.r[k] -= m_l[k]; }
+    } else {
+      if (--c[k] < 0) { c[k] = m_nc[k] - 1; q.r[k] += m_l[k]; }
+    }
+    insert(i, flat(c));
+    // The stored collision stays exact if its partner has not collided since (its trajectory is
+    // unchanged); then only the slab of newly adjacent cells can hold an earlier one.
+    const bool keep = ev.partner < 0 || m_count[static_cast<std::size_t>(ev.partner)] == ev.partner_count;
+    if (keep) {
+      S best = ev.t_coll;
+      index_type partner = ev.partner;
+      for_each_neighbor_cell(i, ev.cross, [&](int cell) { scan_cell(i, cell, best, partner); });
+      set_event(i, best, partner);
+      ev.t_cross = crossing_time(i, ev.cross);
+      m_cal.update(i, std::min(ev.t_coll, ev.t_cross));
+    } else {
+      predict_all(i);
+    }
+  }
+  void kick(index_type i) noexcept {
+    ++m_stats.thermostat_kicks;
+    auto& q = m_p_[static_cast<std::size_t>(i)];
+    move_to_now(q);
+    const S sd = S(std::sqrt(m_p.temperature));
+    for (int k = 0; k < Dim; ++k) {
+      m_K -= q.v[k] * q.v[k] / 2;
+      q.v[k] = sd * S(m_rng.normal());
+      m_K += q.v[k] * q.v[k] / 2;
+    }
+    ++m_count[static_cast<std::size_t>(i)];
+    predict_all(i);
+  }
+  void rescale_velocities() {
+    const S target = S(0.5 * Dim * double(m_p_.size()) * m_p.temperature);
+    const S f = std::sqrt(target / m_K);
+    for (auto& q : m_p_) {
+      move_to_now(q);
+      for (int k = 0; k < Dim; ++k) q.v[k] *= f;
+    }
+    m_K = kinetic_energy_now();
+    for (std::size_t i = 0; i < m_p_.size(); ++i) ++m_count[i];
+    for (std::size_t i = 0; i < m_p_.size(); ++i) predict_all(static_cast<index_type>(i));
+  }
+  void schedule_thermostat() noexcept {
+    const double rate = m_p.andersen_rate * double(m_p_.size());
+    m_t_thermo = rate > 0 ? m_now + S(-std::log(1 - m_rng.uniform()) / rate) : std::numeric_limits<S>::infinity();
+  }
+  void schedule_rebuild() noexcept {
+    // growing spheres outgrow the cells when D_max (1 + g t) exceeds the narrowest cell
+    if (!(m_scale_rate > 0)) { m_t_rebuild = std::numeric_limits<S>::infinity(); return; }
+    const S w = *std::min_element(m_w.begin(), m_w.end());
+    m_t_rebuild = (w / (m_dmax0 * S(1 + 1e-9)) - 1) / m_scale_rate;
+  }
+
+  system_type& m_sys;
+  edmd_parameters m_p;
+  rng m_rng;
+  std::vector<particle> m_p_;
+  std::vector<event> m_ev;
+  std::vector<std::uint64_t> m_count;
+  std::array<int, Dim> m_nc{};
+  std::array<S, Dim> m_w{}, m_l{};
+  std::vector<std::array<int, Dim>> m_cc;
+  std::vector<int> m_cell;
+  std::vector<index_type> m_head, m_next, m_prev;
+  Calendar m_cal;
+  S m_now = 0;
+  S m_scale_rate = 0;
+  S m_dmax0 = 1;
+  S m_K = 0;
+  S m_t_thermo = std::numeric_limits<S>::infinity();
+  S m_t_rebuild = std::numeric_limits<S>::infinity();
+  S m_min_ratio = std::numeric_limits<S>::infinity();
+  bool m_cells_ok = false;
+  edmd_statistics m_stats;
+};
+
+}  // namespace jampack
