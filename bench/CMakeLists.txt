@@ -23,3 +23,4 @@ target_compile_options(bench-write-packing PRIVATE ${JAMPACK_WARNINGS} ${JAMPACK
 add_dependencies(benchmarks bench-write-packing)
 jampack_add_benchmark(bench_aqs protocol/bench_aqs.cpp)
 jampack_add_benchmark(bench_jamming protocol/bench_jamming.cpp)
+jampack_add_benchmark(bench_edmd hard_sphere/bench_edmd.cpp)

@@ -6,6 +6,7 @@
 #include "core/random.hpp"
 #include "configuration.hpp"
 #include "dispersity.hpp"
+#include "hard_sphere.hpp"
 #include "io.hpp"
 #include "minimize.hpp"
 #include "neighbor.hpp"

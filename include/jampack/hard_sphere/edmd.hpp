@@ -244,7 +244,7 @@ class edmd {
     const long window = stop.pressure_window > 0 ? stop.pressure_window : 10L * n;
     edmd_statistics window_start = m_stats;
     const long rescale_collisions = m_scale_rate > 0 ? std::max(1L, static_cast<long>(m_p.rescale_every * double(n) / 2)) : LONG_MAX;
-    long next_rescale = m_stats.collisions + rescale_collisions;
+    long next_rescale = rescale_collisions == LONG_MAX ? LONG_MAX : m_stats.collisions + rescale_collisions;
     schedule_thermostat();
     schedule_rebuild();
     const long collisions_end = stop.collisions == LONG_MAX ? LONG_MAX : before.collisions + stop.collisions;
@@ -293,7 +293,7 @@ class edmd {
         }
         if (m_stats.collisions >= next_rescale) {
           rescale_velocities();
-          next_rescale = m_stats.collisions + rescale_collisions;
+          next_rescale = m_stats.collisions + rescale_collisions;  // only with growth: no overflow
         }
       } else {
         cross(i);

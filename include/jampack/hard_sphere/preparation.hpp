@@ -20,7 +20,8 @@ namespace jampack {
 
 struct random_start_parameters {
   double insertion_phi = 0;       ///< density of the random insertion (0: 0.25 in 3D, 0.40 in 2D)
-  double growth_rate = 1e-3;      ///< LS growth rate g up to phi (per unit time at T = 1)
+  double growth_rate = 1e-2;      ///< LS growth rate g up to phi (per unit time at T = 1); fast LS
+                                  ///< jams near phi ~ 0.64 (3D), so this is fine up to ~0.58
   long max_attempts_per_particle = 100000;
 };
 
