@@ -8,5 +8,6 @@
 #include "hard_sphere/hybrid.hpp"
 #include "hard_sphere/preparation.hpp"
 #include "hard_sphere/pressure.hpp"
+#include "hard_sphere/sampling.hpp"
 #include "hard_sphere/swap_mc.hpp"
 #include "hard_sphere/system.hpp"

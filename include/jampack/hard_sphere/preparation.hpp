@@ -4,16 +4,31 @@
 ///
 /// - random_hard_spheres: random sequential insertion at a dilute density (no overlap by
 ///   construction), then Lubachevsky-Stillinger growth by EDMD up to the requested phi.
+/// - compress_hard_spheres: LS growth until a packing fraction or a reduced pressure.
+/// - prepare_bd_thermal (Methods (i), after Chaudhuri, Berthier, Sastry 2010): MC at
+///   phi = 0.363, then LS compression until beta P / rho = 1000.
+/// - prepare_pd_swap (Methods (ii)): LS compression to phi_g, then the EDMD/swap-MC hybrid.
+/// - jam_from_hard_spheres: the hand-over to T = 0, the record of a hard-sphere state relaxed
+///   with the harmonic potential and fed to the jamming search (protocol/jamming_search.hpp).
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "../core/error.hpp"
 #include "../core/random.hpp"
+#include "../minimize/fire.hpp"
+#include "../neighbor/verlet_list.hpp"
+#include "../potential/harmonic.hpp"
+#include "../protocol/jamming_search.hpp"
+#include "../scene.hpp"
 #include "edmd.hpp"
+#include "hybrid.hpp"
+#include "pressure.hpp"
+#include "swap_mc.hpp"
 #include "system.hpp"
 
 namespace jampack {
@@ -108,6 +123,137 @@ hard_sphere_system<Dim, S> random_hard_spheres(const std::vector<S>& diameters, 
   }
   sys.diameters() = diameters;  // the grown diameters equal these up to round-off
   return sys;
+}
+
+struct compression_goal {
+  double packing_fraction = std::numeric_limits<double>::infinity();
+  double reduced_pressure = std::numeric_limits<double>::infinity();
+  double growth_rate = 1e-3;        ///< LS rate g (dD/dt = g D at the start)
+  long max_collisions = 2000000000;  ///< budget; reaching it is a failure
+  double rescale_every = 20;        ///< velocity rescaling to T, collisions per particle
+};
+
+struct compression_result {
+  edmd_status status = edmd_status::collisions_reached;
+  double packing_fraction = 0;
+  double reduced_pressure = 0;  ///< last window's
+  long collisions = 0;
+  double wall_seconds = 0;
+  bool reached() const noexcept {
+    return status == edmd_status::packing_fraction_reached || status == edmd_status::pressure_reached;
+  }
+};
+
+/// Lubachevsky-Stillinger compression of sys until the first goal (phi or beta P / rho).
+template <int Dim, class S>
+compression_result compress_hard_spheres(hard_sphere_system<Dim, S>& sys, const compression_goal& goal, std::uint64_t seed) {
+  if (!(goal.growth_rate > 0)) detail::throw_invalid("growth rate is ", goal.growth_rate, "; compression needs > 0");
+  if (!std::isfinite(goal.packing_fraction) && !std::isfinite(goal.reduced_pressure))
+    detail::throw_invalid("compression needs a packing fraction or a reduced pressure to stop at");
+  if (std::isfinite(goal.packing_fraction) && !(goal.packing_fraction > 0 && goal.packing_fraction < 1))
+    detail::throw_invalid("target packing fraction is ", goal.packing_fraction, "; it must lie in (0, 1)");
+  edmd_parameters ep;
+  ep.growth_rate = goal.growth_rate;
+  ep.rescale_every = goal.rescale_every;
+  ep.seed = seed;
+  edmd<Dim, S> md(sys, ep);
+  edmd_stop stop;
+  stop.packing_fraction = goal.packing_fraction;
+  stop.reduced_pressure = goal.reduced_pressure;
+  stop.collisions = goal.max_collisions;
+  const auto r = md.run(stop);
+  compression_result out;
+  out.status = r.status;
+  out.packing_fraction = double(sys.packing_fraction());
+  out.reduced_pressure = r.window_pressure;
+  out.collisions = r.run.collisions;
+  out.wall_seconds = r.run.wall_seconds;
+  return out;
+}
+
+struct bd_thermal_parameters {
+  long adapt_sweeps = 200;
+  long sweeps = 2000;             ///< MC at the start density (0.363 in the paper)
+  double target_pressure = 1000;  ///< beta P / rho where the thermal compression stops
+  double growth_rate = 1e-3;
+  long max_collisions = 2000000000;
+};
+
+/// Methods (i): MC (local moves, fixed step after adaptation) at the system's density, then LS
+/// compression until beta P / rho = target_pressure. The result's reached() says if it got there.
+template <int Dim, class S>
+compression_result prepare_bd_thermal(hard_sphere_system<Dim, S>& sys, const bd_thermal_parameters& p, std::uint64_t seed) {
+  {
+    swap_mc_parameters mp;
+    mp.p_swap = 0;
+    mp.seed = seed;
+    swap_mc<Dim, S> mc(sys, mp);
+    mc.adapt(p.adapt_sweeps);
+    mc.run(p.sweeps);
+  }
+  compression_goal g;
+  g.reduced_pressure = p.target_pressure;
+  g.growth_rate = p.growth_rate;
+  g.max_collisions = p.max_collisions;
+  return compress_hard_spheres(sys, g, seed + 1);
+}
+
+struct pd_swap_parameters {
+  double growth_rate = 1e-2;  ///< LS rate up to phi_g
+  long cycles = 200;          ///< hybrid cycles at phi_g
+  hybrid_parameters hybrid;
+};
+
+struct pd_swap_result {
+  compression_result compression;
+  hybrid_result equilibration;
+  block_estimate pressure_first_half, pressure_second_half;  ///< stationarity check
+};
+
+/// Methods (ii): LS compression to phi_g (skipped if the system is already there), then
+/// `cycles` hybrid cycles at phi_g. Stationary when the two halves' pressures agree.
+template <int Dim, class S>
+pd_swap_result prepare_pd_swap(hard_sphere_system<Dim, S>& sys, double phi_g, const pd_swap_parameters& p, std::uint64_t seed) {
+  pd_swap_result out;
+  if (phi_g > double(sys.packing_fraction()) * (1 + 1e-12)) {
+    compression_goal g;
+    g.packing_fraction = phi_g;
+    g.growth_rate = p.growth_rate;
+    out.compression = compress_hard_spheres(sys, g, seed);
+    if (!out.compression.reached()) return out;
+  } else {
+    out.compression.status = edmd_status::packing_fraction_reached;
+    out.compression.packing_fraction = double(sys.packing_fraction());
+  }
+  hybrid<Dim, S> h(sys, p.hybrid);
+  h.mc().adapt(50);
+  std::vector<double> z1, z2;
+  const long half = std::max(1L, p.cycles / 2), block = std::max(1L, half / 10);
+  for (long c = 0; c < 2 * half; c += block) {
+    const auto r = h.run(block);
+    (c < half ? z1 : z2).push_back(r.md.reduced_pressure());
+    out.equilibration.cycles += r.cycles;
+    out.equilibration.md.collisions += r.md.collisions;
+    out.equilibration.mc.add(r.mc);
+  }
+  out.pressure_first_half = block_average(z1);
+  out.pressure_second_half = block_average(z2);
+  return out;
+}
+
+/// The T = 0 hand-over: the hard-sphere state as a harmonic soft-sphere scene (per-particle
+/// diameters, Verlet list), relaxed and compressed/decompressed by the jamming search from
+/// its own density (rapid quench from phi_g, then the bracket). Returns the search's result and
+/// leaves the jammed record in `out_record` when given.
+template <int Dim, class S, class Minimizer, class Conv>
+jamming_result<S> jam_from_hard_spheres(const configuration_record<S>& r, Minimizer& minimizer, const Conv& conv,
+                                        const jamming_parameters& p = {}, configuration_record<S>* out_record = nullptr) {
+  using scene_type = scene<harmonic<S>, polydisperse<S>, lees_edwards_box<Dim, S>, verlet_list<Dim, S>>;
+  scene_type sc(harmonic<S>{}, sizes_of(r), box_of<Dim>(r), verlet_list<Dim, S>(S(0.1)));
+  auto x = positions_of<Dim>(r);
+  auto res = jamming_search(sc, x, minimizer, conv, p);
+  if (out_record) *out_record = make_record(sc.box(), sc.dispersity(), x);
+  return res;
 }
 
 }  // namespace jampack

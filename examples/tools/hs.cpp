@@ -1,0 +1,132 @@
+// jampack-hs: thermal hard spheres. Prepares a state (a file, or random insertion plus
+// Lubachevsky-Stillinger growth), optionally compresses it (--grow-to, --until-pressure), runs
+// local MC, swap MC, EDMD or their hybrid at fixed density, and reports beta P / rho with its
+// error bar. The output is a configuration record that jampack-jam --input reads.
+//
+//   jampack-hs --dim 3 --sizes pd --N 2000 --phi 0.45 --method hybrid --sweeps 400 --output eq.data
+//   jampack-hs --sizes bd --N 2000 --phi 0.363 --method mc --sweeps 2000 --until-pressure 1000 --output bd.data
+
+#include "cli.hpp"
+#include "run_options.hpp"
+
+namespace {
+
+using namespace jampack;
+
+std::vector<double> diameters_for(const std::string& kind, int n, std::uint64_t seed) {
+  if (kind == "mono") return std::vector<double>(static_cast<std::size_t>(n), 1.0);
+  if (kind == "bd") {
+    const bidisperse<double> bd(n);
+    std::vector<double> d(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) d[static_cast<std::size_t>(i)] = bd.diameter(i);
+    return d;
+  }
+  if (kind == "pd") return paper_polydisperse<double>(n, seed ^ 0x5eedULL).diameters();
+  detail::throw_invalid("--sizes is '", kind, "'; choose mono, bd or pd");
+}
+
+template <int Dim>
+int run(const tools::po::variables_map& vm) {
+  hard_sphere_system<Dim, double> sys;
+  const auto seed = vm["seed"].as<std::uint64_t>();
+  if (vm.count("input")) {
+    sys = system_from_record<Dim>(read_configuration<double>(vm["input"].as<std::string>()));
+  } else {
+    const int n = vm["N"].as<int>();
+    const double phi = vm["phi"].as<double>();
+    if (n < 2) detail::throw_invalid("--N is ", n, "; hard spheres need N >= 2");
+    if (!(phi > 0 && phi < 1)) detail::throw_invalid("--phi is ", phi, "; it must lie in (0, 1)");
+    sys = random_hard_spheres<Dim>(diameters_for(vm["sizes"].as<std::string>(), n, seed), phi, seed);
+  }
+  const auto method = hard_sphere_method_from(vm["method"].as<std::string>());
+  sampling_parameters sp;
+  sp.method = method;
+  sp.sweeps = vm["sweeps"].as<long>();
+  sp.time = vm["time"].as<double>();
+  sp.p_swap = vm["p-swap"].as<double>();
+  sp.andersen_rate = vm["andersen-rate"].as<double>();
+  sp.blocks = vm["blocks"].as<int>();
+  sp.seed = seed + 17;
+  const bool is_md = method == hard_sphere_method::edmd;
+  if (is_md && vm["sweeps"].defaulted() == false) detail::throw_invalid("--sweeps is for mc, swap and hybrid; EDMD runs for --time");
+  if (!is_md && sp.sweeps == 0 && !(method == hard_sphere_method::hybrid && sp.time > 0))
+    detail::throw_invalid("--method ", vm["method"].as<std::string>(), " needs --sweeps S > 0");
+  if (!(sp.p_swap >= 0 && sp.p_swap <= 1)) detail::throw_invalid("--p-swap is ", sp.p_swap, "; it must lie in [0, 1]");
+
+  // the fixed-density run first (e.g. BD: MC at 0.363), then the compression if asked
+  tools::progress_line progress;
+  const auto res = sample_hard_spheres(sys, sp);
+  std::cerr << "jampack-hs: " << vm["method"].as<std::string>() << " done in " << progress.elapsed() << " s\n";
+  bool reached = res.ok;
+  std::string status = res.status;
+  compression_result comp;
+  const bool compress = vm.count("grow-to") || vm.count("until-pressure");
+  if (compress && res.ok) {
+    compression_goal g;
+    if (vm.count("grow-to")) g.packing_fraction = vm["grow-to"].as<double>();
+    if (vm.count("until-pressure")) g.reduced_pressure = vm["until-pressure"].as<double>();
+    g.growth_rate = vm["growth-rate"].as<double>();
+    g.max_collisions = vm["max-collisions"].as<long>();
+    comp = compress_hard_spheres(sys, g, seed + 29);
+    reached = comp.reached();
+    status = std::string("compression_") + to_string(comp.status);
+  }
+  if (vm.count("output")) write_configuration(vm["output"].as<std::string>(), to_record(sys));
+
+  tools::summary("N", sys.size());
+  tools::summary("dim", Dim);
+  tools::summary("method", vm["method"].as<std::string>());
+  tools::summary("phi", sys.packing_fraction());
+  tools::summary("beta_p_over_rho", res.pressure.mean);
+  tools::summary("beta_p_over_rho_error", res.pressure.error);
+  if constexpr (Dim == 3) tools::summary("bmcsl", bmcsl_reduced_pressure(sys.diameters(), double(sys.packing_fraction())));
+  else tools::summary("henderson_santos", disk_reduced_pressure(sys.diameters(), double(sys.packing_fraction())));
+  tools::summary("mean_free_time", res.mean_free_time);
+  tools::summary("collisions", res.collisions);
+  tools::summary("collisions_per_second", res.collisions_per_second);
+  tools::summary("trials", res.trials);
+  tools::summary("trials_per_second", res.trials_per_second);
+  tools::summary("swap_acceptance", res.swap_acceptance);
+  tools::summary("displacement_acceptance", res.displacement_acceptance);
+  if (compress) {
+    tools::summary("compression_beta_p_over_rho", comp.reduced_pressure);
+    tools::summary("compression_collisions", comp.collisions);
+  }
+  tools::summary("min_gap_ratio", sys.min_gap_ratio());
+  tools::summary("status", status);
+  if (vm.count("output")) tools::summary("output", vm["output"].as<std::string>());
+  return reached ? tools::exit_ok : tools::exit_failed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tools::guarded("jampack-hs", [&] {
+    namespace po = tools::po;
+    po::options_description desc("Options");
+    desc.add_options()("help,h", "show this help")
+        ("input", po::value<std::string>(), "start from this configuration (.data, .xyz); must have no overlap")
+        ("dim", po::value<int>()->default_value(3), "without --input: 2 or 3")
+        ("sizes", po::value<std::string>()->default_value("mono"), "without --input: mono | bd | pd")
+        ("N", po::value<int>()->default_value(500), "without --input: number of spheres")
+        ("phi", po::value<double>()->default_value(0.40), "without --input: packing fraction (random insertion + LS growth)")
+        ("seed", po::value<std::uint64_t>()->default_value(1), "random seed")
+        ("method", po::value<std::string>()->default_value("edmd"), "mc | swap | edmd | hybrid")
+        ("sweeps", po::value<long>()->default_value(0), "MC sweeps (mc, swap) or hybrid cycles (1 sweep + --md-time of EDMD each)")
+        ("time", po::value<double>()->default_value(0.0), "EDMD time (edmd; hybrid without --sweeps)")
+        ("p-swap", po::value<double>()->default_value(0.2), "probability that an MC trial is a swap (swap, hybrid)")
+        ("andersen-rate", po::value<double>()->default_value(0.1), "Andersen kicks per particle per unit time (edmd, hybrid)")
+        ("blocks", po::value<int>()->default_value(20), "blocks for the pressure error bar")
+        ("grow-to", po::value<double>(), "afterwards, LS compression to this packing fraction")
+        ("until-pressure", po::value<double>(), "afterwards, LS compression until beta P / rho reaches this")
+        ("growth-rate", po::value<double>()->default_value(1e-3), "LS growth rate g (dD/dt = g D)")
+        ("max-collisions", po::value<long>()->default_value(2000000000L), "collision budget of the compression")
+        ("output", po::value<std::string>(), "write the final configuration (.data LAMMPS, .xyz extended XYZ)");
+    po::variables_map vm;
+    if (!tools::parse(argc, argv, desc, vm, "jampack-hs: thermal hard spheres (MC, swap MC, EDMD, hybrid)")) return 0;
+    const int dim = vm.count("input") ? tools::start_dimension(vm) : vm["dim"].as<int>();
+    if (dim == 2) return run<2>(vm);
+    if (dim == 3) return run<3>(vm);
+    detail::throw_invalid("--dim is ", dim, "; choose 2 or 3");
+  });
+}
