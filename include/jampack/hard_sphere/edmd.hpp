@@ -438,19 +438,21 @@ class edmd {
       if (j == i) continue;
       const particle& pj = m_p_[static_cast<std::size_t>(j)];
       const S dtj = m_now - pj.t;
-      S b = 0, dr2 = 0, v2 = 0;
+      S d[Dim], u[Dim];
+      S b = 0;
       for (int k = 0; k < Dim; ++k) {
-        S d = pi.r[k] - (pj.r[k] + pj.v[k] * dtj);
+        S dk = pi.r[k] - (pj.r[k] + pj.v[k] * dtj);
         // |d| <= L here (both positions lie in [0, L] up to round-off): one shift is the image
-        if (d > S(0.5) * m_l[k]) d -= m_l[k];
-        else if (d < S(-0.5) * m_l[k]) d += m_l[k];
-        const S u = pi.v[k] - pj.v[k];
-        b += d * u;
-        dr2 += d * d;
-        v2 += u * u;
+        if (dk > S(0.5) * m_l[k]) dk -= m_l[k];
+        else if (dk < S(-0.5) * m_l[k]) dk += m_l[k];
+        d[k] = dk;
+        u[k] = pi.v[k] - pj.v[k];
+        b += dk * u[k];
       }
       const S sigma0 = S(0.5) * (pi.d0 + pj.d0);
       const S sigma = sigma0 * f, a = sigma0 * g;
+      S dr2 = 0, v2 = 0;
+      for (int k = 0; k < Dim; ++k) { dr2 += d[k] * d[k]; v2 += u[k] * u[k]; }
       const S c2 = dr2 - sigma * sigma;
       if (c2 < S(0)) {
         using std::sqrt;

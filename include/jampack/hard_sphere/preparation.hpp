@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "../core/error.hpp"
+#include "../configuration/random.hpp"
 #include "../core/random.hpp"
 #include "../minimize/fire.hpp"
 #include "../neighbor/verlet_list.hpp"
@@ -40,8 +41,8 @@ struct random_start_parameters {
   long max_attempts_per_particle = 100000;
 };
 
-/// N = diameters.size() non-overlapping spheres with exactly these diameters in a cube (square)
-/// at packing fraction phi, from `seed`. Throws invalid_input if phi is not in (0, 1), if
+/// N = diameters.size() non-overlapping spheres with these diameters (permuted: particles come
+/// ordered in space) in a cube (square) at packing fraction phi, from `seed`. Throws invalid_input if phi is not in (0, 1), if
 /// insertion fails, or if growth stops before phi (too dense for LS at this rate).
 template <int Dim, class S = double>
 hard_sphere_system<Dim, S> random_hard_spheres(const std::vector<S>& diameters, double phi, std::uint64_t seed,
@@ -121,8 +122,17 @@ hard_sphere_system<Dim, S> random_hard_spheres(const std::vector<S>& diameters, 
     if (res.status != edmd_status::packing_fraction_reached)
       detail::throw_invalid("Lubachevsky-Stillinger growth to phi ", phi, " stopped: ", to_string(res.status));
   }
-  sys.diameters() = diameters;  // the grown diameters equal these up to round-off
-  return sys;
+  // Order the particles in space (cells of about one diameter), so that neighbours are close
+  // in memory: EDMD at N = 1e5 runs ~2x faster than on the random insertion order. The grown
+  // diameters equal the requested ones up to round-off; particle k gets diameters[spatial[k]].
+  const auto spatial = spatial_order(sys.box(), sys.positions(), sys.max_diameter());
+  positions_t<Dim, S> xs(Dim, n);
+  std::vector<S> ds(static_cast<std::size_t>(n));
+  for (std::size_t k = 0; k < spatial.size(); ++k) {
+    xs.col(static_cast<Eigen::Index>(k)) = sys.positions().col(spatial[k]);
+    ds[k] = diameters[static_cast<std::size_t>(spatial[k])];
+  }
+  return hard_sphere_system<Dim, S>(sys.box(), std::move(xs), std::move(ds));
 }
 
 struct compression_goal {
