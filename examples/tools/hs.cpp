@@ -46,6 +46,7 @@ int run(const tools::po::variables_map& vm) {
   sp.p_swap = vm["p-swap"].as<double>();
   sp.andersen_rate = vm["andersen-rate"].as<double>();
   sp.blocks = vm["blocks"].as<int>();
+  sp.equilibration = vm["equilibrate"].as<double>();
   sp.seed = seed + 17;
   const bool is_md = method == hard_sphere_method::edmd;
   if (is_md && vm["sweeps"].defaulted() == false) detail::throw_invalid("--sweeps is for mc, swap and hybrid; EDMD runs for --time");
@@ -117,6 +118,7 @@ int main(int argc, char** argv) {
         ("p-swap", po::value<double>()->default_value(0.2), "probability that an MC trial is a swap (swap, hybrid)")
         ("andersen-rate", po::value<double>()->default_value(0.1), "Andersen kicks per particle per unit time (edmd, hybrid)")
         ("blocks", po::value<int>()->default_value(20), "blocks for the pressure error bar")
+        ("equilibrate", po::value<double>()->default_value(0.25), "unmeasured run first, as a fraction of --sweeps / --time")
         ("grow-to", po::value<double>(), "afterwards, LS compression to this packing fraction")
         ("until-pressure", po::value<double>(), "afterwards, LS compression until beta P / rho reaches this")
         ("growth-rate", po::value<double>()->default_value(1e-3), "LS growth rate g (dD/dt = g D)")

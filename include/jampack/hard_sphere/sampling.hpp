@@ -37,6 +37,7 @@ struct sampling_parameters {
   double andersen_rate = 0.1; ///< EDMD thermostat (edmd, hybrid)
   double md_time_per_cycle = 1.0;  ///< hybrid: EDMD time between sweeps
   int blocks = 20;
+  double equilibration = 0.25;    ///< extra unmeasured run first, as a fraction of sweeps / time
   double contact_window = 0.08;   ///< MC pressure: reduced-gap window and bins of the fit
   int contact_bins = 16;
   std::uint64_t seed = 1;
@@ -71,6 +72,7 @@ sampling_result sample_hard_spheres(hard_sphere_system<Dim, S>& sys, const sampl
     mp.seed = p.seed;
     swap_mc<Dim, S> mc(sys, mp);
     mc.adapt(p.adapt_sweeps);
+    mc.run(static_cast<long>(p.equilibration * double(p.sweeps)));
     mc.reset_statistics();
     const contact_pressure contact(p.contact_window, p.contact_bins);
     const long per_block = p.sweeps / p.blocks;
@@ -93,6 +95,12 @@ sampling_result sample_hard_spheres(hard_sphere_system<Dim, S>& sys, const sampl
     ep.andersen_rate = p.andersen_rate;
     ep.seed = p.seed;
     edmd<Dim, S> md(sys, ep);
+    if (p.equilibration > 0) {
+      edmd_stop eq;
+      eq.time = p.equilibration * p.time;
+      md.run(eq);
+      md.reset_statistics();
+    }
     edmd_statistics total;
     for (int b = 0; b < p.blocks; ++b) {
       edmd_stop stop;
@@ -117,6 +125,7 @@ sampling_result sample_hard_spheres(hard_sphere_system<Dim, S>& sys, const sampl
     if (cycles < p.blocks) detail::throw_invalid("hybrid has ", cycles, " cycles; it needs at least one per block (", p.blocks, ")");
     hybrid<Dim, S> h(sys, hp);
     h.mc().adapt(p.adapt_sweeps);
+    h.run(static_cast<long>(p.equilibration * double(cycles)));
     const long per_block = cycles / p.blocks;
     hybrid_result total;
     for (int b = 0; b < p.blocks; ++b) {

@@ -1,0 +1,56 @@
+// Preparations: the record hand-over round trip, the thermal BD compression to a pressure, and
+// the T = 0 jamming search from a hard-sphere state.
+#include <doctest/doctest.h>
+
+#include <jampack/hard_sphere.hpp>
+#include <jampack/io.hpp>
+#include <jampack/minimize/convergence.hpp>
+#include <jampack/minimize/fire.hpp>
+
+#include <cstdio>
+#include <filesystem>
+
+using namespace jampack;
+
+TEST_CASE("a hard-sphere state survives the record round trip through a LAMMPS data file") {
+  auto sys = random_hard_spheres<3>(paper_polydisperse<double>(300, 1).diameters(), 0.50, 2);
+  const auto path = (std::filesystem::temp_directory_path() / "jampack_hs_roundtrip.data").string();
+  write_configuration(path, to_record(sys));
+  auto back = system_from_record<3>(read_configuration<double>(path));
+  std::remove(path.c_str());
+  CHECK(back.size() == sys.size());
+  CHECK(back.packing_fraction() == doctest::Approx(sys.packing_fraction()).epsilon(1e-12));
+  CHECK(back.min_gap_ratio() >= 1 - 1e-12);
+}
+
+TEST_CASE("the BD thermal compression stops when beta P / rho reaches its target, still without overlap") {
+  std::vector<double> d(200, 1.0);
+  for (std::size_t i = 100; i < 200; ++i) d[i] = 1.4;
+  auto sys = random_hard_spheres<3>(d, 0.363, 3);
+  bd_thermal_parameters p;
+  p.adapt_sweeps = 50;
+  p.sweeps = 100;
+  p.target_pressure = 30;  // the paper's 1000 takes minutes; the stopping rule is the same
+  p.growth_rate = 1e-2;
+  const auto r = prepare_bd_thermal(sys, p, 4);
+  CHECK(r.reached());
+  CHECK(r.status == edmd_status::pressure_reached);
+  CHECK(r.reduced_pressure >= 30);
+  CHECK(r.packing_fraction > 0.55);  // Z = 30 lies well above the fluid's Z(0.55) ~ 19
+  CHECK(sys.min_gap_ratio() >= 1 - 1e-12);
+}
+
+TEST_CASE("the soft hand-over: the jamming search from a hard-sphere state finds phi_J above phi_g") {
+  auto sys = random_hard_spheres<3>(paper_polydisperse<double>(300, 5).diameters(), 0.55, 6);
+  fire_parameters fp;
+  fp.max_iterations = 200000;
+  fire minimizer(fp);
+  jamming_parameters jp;
+  jp.dphi_start = 5e-3;
+  jp.dphi_min = 1e-4;
+  jp.final_cycle = false;
+  const auto res = jam_from_hard_spheres<3>(to_record(sys), minimizer, max_force_below{1e-12}, jp);
+  CHECK(res.status == jamming_status::converged);
+  CHECK(res.phi_j > 0.6);
+  CHECK(res.phi_j < 0.7);
+}
