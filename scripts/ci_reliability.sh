@@ -18,7 +18,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DJAMPACK_SANITIZE=ON \
   -DJAMPACK_BUILD_EXAMPLES=OFF -DJAMPACK_BUILD_BENCHMARKS=OFF > /dev/null
 cmake --build build-asan -j"$jobs"
 built=$(date +%s)
-ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^(static_concepts|compile_fail_.*|install_and_consume)$'
+ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^(static_concepts|compile_fail_.*|install_and_consume|headers_compile_alone)$'
 tested=$(date +%s)
 echo "ci_reliability: sanitizer suite built in $((built - start)) s, ran in $((tested - built)) s"
 
