@@ -47,6 +47,11 @@ class scene {
   static_assert(std::is_same_v<typename Sizes::scalar_type, scalar_type>,
                 "the dispersity's scalar must be the box's scalar: use e.g. bidisperse<long double> "
                 "with lees_edwards_box<3, long double>");
+  static_assert(NeighborMatchesBox<Neighbors, Box>,
+                "the neighbor list's dimension must be the box's: use e.g. verlet_list<3> with lees_edwards_box<3>");
+  static_assert(NeighborScalarMatchesBox<Neighbors, Box>,
+                "the neighbor list's scalar must be the box's: use e.g. verlet_list<3, long double> with "
+                "lees_edwards_box<3, long double>");
   static_assert(NeighborPolicy<Neighbors, Box>,
                 "Neighbors must be a neighbor policy for this box: all_pairs, cell_list<Dim> or "
                 "verlet_list<Dim, Scalar>");

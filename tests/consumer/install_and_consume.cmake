@@ -18,3 +18,12 @@ if(rc OR NOT out MATCHES "pressure: [0-9]")
   message(FATAL_ERROR "the consumer program failed: ${out}")
 endif()
 message(STATUS "consumer printed: ${out}")
+# the programs of docs/using.md: each checks its own physics and exits non-zero on failure
+foreach(program relax_pd_hertzian_2d aqs_with_csv_observer user_potential)
+  execute_process(COMMAND ${WORK_DIR}/build/${program} WORKING_DIRECTORY ${WORK_DIR}/build
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc)
+    message(FATAL_ERROR "${program} failed (${rc}): ${out} ${err}")
+  endif()
+  message(STATUS "${program} printed: ${out}")
+endforeach()

@@ -15,7 +15,7 @@
 #include "../core/vector.hpp"
 #include "../dispersity/concepts.hpp"
 #include "../observables/packing_fraction.hpp"
-#include "../neighbor/detail/cell_grid.hpp"
+#include "../neighbor/cell_grid.hpp"
 
 namespace jampack {
 
@@ -50,7 +50,7 @@ Box box_for_packing_fraction(const Sizes& sizes, index_type n, typename Box::sca
 template <Boundary Box>
 std::vector<index_type> spatial_order(const Box& box, const positions_t<Box::dim, typename Box::scalar_type>& x,
                                       typename Box::scalar_type cell_size) {
-  detail::cell_grid<Box::dim> grid;
+  cell_grid<Box::dim> grid;
   grid.build(x, box, cell_size);
   return grid.particles();
 }

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// The scalar axis: `double` (fast default), `long double` (x87 80-bit on x86-64, 64-bit
-/// mantissa) and, with <jampack/core/quad.hpp>, a 113-bit quad type. Every position, box length
+/// The scalar axis: `double` (fast default) and `long double` (x87 80-bit on x86-64, 64-bit
+/// mantissa); a class type opts in through is_real_scalar. Every position, box length
 /// and reduction of a scene uses its scalar; there is no hidden double anywhere in the physics.
 
 #include <cmath>
@@ -11,7 +11,7 @@
 
 namespace jampack {
 
-/// Opt-in trait for floating types that are not `std::floating_point` (the quad type).
+/// Opt-in trait for floating types that are not `std::floating_point` (a class-type quad, say).
 template <class T>
 struct is_real_scalar : std::bool_constant<std::floating_point<T>> {};
 
@@ -34,7 +34,7 @@ constexpr const char* scalar_name() {
   if constexpr (std::is_same_v<T, double>) return "double";
   else if constexpr (std::is_same_v<T, long double>) return "long-double";
   else if constexpr (std::is_same_v<T, float>) return "float";
-  else return "quad";
+  else return "other";
 }
 
 namespace detail {

@@ -51,7 +51,6 @@ class bidisperse {
   Scalar small_diameter() const noexcept { return m_table[0]; }
   Scalar large_diameter() const noexcept { return m_table[2]; }
   std::uint8_t type(index_type i) const noexcept { return m_types[i]; }
-  const std::vector<std::uint8_t>& types() const noexcept { return m_types; }
   void swap(index_type i, index_type j) noexcept { std::swap(m_types[i], m_types[j]); }
   void check(index_type n) const {
     if (static_cast<std::size_t>(n) != m_types.size())

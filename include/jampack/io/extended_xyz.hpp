@@ -16,7 +16,6 @@
 #include <vector>
 
 #include "detail/text.hpp"
-#include "lammps_data.hpp"
 #include "record.hpp"
 
 namespace jampack {

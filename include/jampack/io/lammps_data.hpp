@@ -63,31 +63,6 @@ void write_lammps_data(const std::string& path, const configuration_record<S>& r
 
 namespace detail {
 
-/// The whitespace-separated words of a line up to its first '#' (a comment). Whitespace is the
-/// "C" locale's: what `std::istream >> std::string` skips, without a stream per line (the
-/// readers' hot loop).
-inline std::vector<std::string> split_words(const std::string& line) {
-  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; };
-  const std::size_t end = std::min(line.find('#'), line.size());
-  std::vector<std::string> w;
-  for (std::size_t p = 0; p < end;) {
-    while (p < end && space(line[p])) ++p;
-    const std::size_t b = p;
-    while (p < end && !space(line[p])) ++p;
-    if (p > b) w.emplace_back(line, b, p - b);
-  }
-  return w;
-}
-
-template <class S>
-S need_scalar(const std::string& tok, const std::string& what, const std::string& path, long long line) {
-  S v{};
-  if (!parse_scalar(tok, v)) throw_invalid(path, ":", line, ": ", what, " '", shown(tok), "' is not a number");
-  using std::isfinite;
-  if (!isfinite(v)) throw_invalid(path, ":", line, ": ", what, " is ", shown(tok), "; it must be finite");
-  return v;
-}
-
 /// Section keywords of LAMMPS data files (read_data). Atoms is read; any other section before
 /// it is skipped line by line, and the first one after it ends the reading.
 inline bool is_lammps_section(const std::vector<std::string>& w) {

@@ -3,7 +3,7 @@
 /// Cell list rebuilt at every evaluation.
 
 #include "concepts.hpp"
-#include "detail/cell_grid.hpp"
+#include "cell_grid.hpp"
 
 namespace jampack {
 
@@ -13,6 +13,7 @@ namespace jampack {
 template <int Dim>
 class cell_list {
  public:
+  static constexpr int dim = Dim;
   static constexpr const char* name() noexcept { return "cell-list"; }
   static constexpr double skin() noexcept { return 0; }
 
@@ -40,10 +41,9 @@ class cell_list {
     }
   }
 
-  const detail::cell_grid<Dim>& grid() const noexcept { return m_grid; }
 
  private:
-  detail::cell_grid<Dim> m_grid;
+  cell_grid<Dim> m_grid;
 };
 
 }  // namespace jampack

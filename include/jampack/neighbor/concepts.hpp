@@ -53,6 +53,15 @@ concept NeighborPolicy =
       { N::name() } -> std::convertible_to<const char*>;
     };
 
+/// A policy built for one dimension (and scalar) states them as `dim` (and `scalar_type`); they
+/// must be the box's. all_pairs states neither and serves every box.
+template <class N, class Box>
+concept NeighborMatchesBox = (!requires { N::dim; }) || (N::dim == Box::dim);
+
+template <class N, class Box>
+concept NeighborScalarMatchesBox =
+    (!requires { typename N::scalar_type; }) || std::is_same_v<typename N::scalar_type, typename Box::scalar_type>;
+
 /// A neighbor policy that can also hand its list, in double precision, to the scene's packed
 /// kernel: `prepare_packed<W, Ghosts>(x, box, range, tag)` prepares, lays the list out in slices
 /// of W lanes and loads an internal copy of the positions tagged with `tag(i)`, the size class of

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "concepts.hpp"
-#include "detail/cell_grid.hpp"
+#include "cell_grid.hpp"
 #include "detail/packed_pairs.hpp"
 
 namespace jampack {
@@ -37,6 +37,7 @@ template <int Dim, class Scalar = double>
 class verlet_list {
  public:
   using scalar_type = Scalar;
+  static constexpr int dim = Dim;
   static constexpr const char* name() noexcept { return "verlet-list"; }
 
   explicit verlet_list(Scalar skin = Scalar(0.1)) : m_skin(skin) {
@@ -124,7 +125,6 @@ class verlet_list {
   detail::packed_pairs<Dim>& packed() noexcept { return m_packed; }
   const detail::packed_pairs<Dim>& packed() const noexcept { return m_packed; }
   /// The lattice images of the ghosts, in the basis of the box's affine matrix at the build.
-  const std::vector<std::array<long long, Dim>>& packed_images() const noexcept { return m_images.images(); }
 
   template <class Box, class Visit>
   void for_each_pair(const positions_t<Dim, Scalar>& x, const Box& box, Visit&& visit) const {
@@ -421,7 +421,7 @@ class verlet_list {
   Scalar m_skin;
   bool m_valid = false;
   long m_builds = 0;
-  detail::cell_grid<Dim> m_grid;
+  cell_grid<Dim> m_grid;
   std::vector<Scalar> m_xw;        // build scratch: wrapped positions in cell order
   std::vector<int> m_kw;           // ... and their cell images k
   struct found_record {

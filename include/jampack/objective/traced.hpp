@@ -28,7 +28,6 @@ class traced_objective {
   scalar_type pressure_error() const { return m_inner.pressure_error(); }
   scalar_type value_rounding() const { return m_inner.value_rounding(); }
   long evaluations() const { return m_inner.evaluations(); }
-  Inner& inner() noexcept { return m_inner; }
 
  private:
   Inner m_inner;

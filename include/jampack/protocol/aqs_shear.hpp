@@ -22,11 +22,10 @@ namespace jampack {
 namespace detail {
 /// The checks of relax plus a boundary that can shear, before anything reads the strain.
 template <class Scene, class M, class Conv, class E>
-constexpr void check_shear_arguments() {
+struct shear_arguments : relaxation_arguments<Scene, M, Conv, E> {
   static_assert(ShearableBoundary<typename Scene::boundary_type>,
                 "AQS needs a boundary that can shear: use lees_edwards_box<Dim, Scalar>, not periodic_box");
-  check_relaxation_arguments<Scene, M, Conv, E>();
-}
+};
 }  // namespace detail
 
 /// One AQS step as observers see it: the strain reached, the relaxation's result, and the
@@ -42,7 +41,7 @@ template <class Scene, class M, class Conv, class E = constant_volume>
                                                                            M&& minimizer, const Conv& conv,
                                                                            typename Scene::scalar_type gamma,
                                                                            const E& ensemble = {}) {
-  detail::check_shear_arguments<Scene, M, Conv, E>();
+  detail::shear_arguments<Scene, M, Conv, E>::check();
   affine_shear(scene.box(), x, gamma - scene.box().strain());
   return relax(scene, x, minimizer, conv, ensemble);
 }
@@ -128,7 +127,7 @@ template <class Scene, class M, class Conv, class E = constant_volume, class Obs
                                                                            const aqs_parameters& p, const E& ensemble = {},
                                                                            Obs&& observer = {}) {
   using S = typename Scene::scalar_type;
-  detail::check_shear_arguments<Scene, M, Conv, E>();
+  detail::shear_arguments<Scene, M, Conv, E>::check();
   static_assert(Observer<std::remove_cvref_t<Obs>, aqs_record<Scene::dim, S>, Scene>,
                 "the observer must be callable as observer(record, scene, x) with an aqs_record");
   detail::check_aqs(p);
@@ -168,7 +167,7 @@ template <class Scene, class M, class Conv, class E = constant_volume, class Obs
                                                                               const cyclic_parameters& p,
                                                                               const E& ensemble = {}, Obs&& observer = {}) {
   using S = typename Scene::scalar_type;
-  detail::check_shear_arguments<Scene, M, Conv, E>();
+  detail::shear_arguments<Scene, M, Conv, E>::check();
   static_assert(Observer<std::remove_cvref_t<Obs>, aqs_record<Scene::dim, S>, Scene>,
                 "the observer must be callable as observer(record, scene, x) with an aqs_record");
   using std::sqrt;

@@ -34,7 +34,7 @@ template <class Scene, class M, class Conv>
 [[nodiscard]] relax_record<Scene::dim, typename Scene::scalar_type> rapid_quench(Scene& scene, typename Scene::positions_type& x,
                                                                                M&& minimizer, const Conv& conv,
                                                                                typename Scene::scalar_type phi) {
-  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
+  detail::relaxation_arguments<Scene, M, Conv, constant_volume>::check();
   set_packing_fraction(scene, x, phi);
   return relax(scene, x, minimizer, conv, constant_volume{});
 }
@@ -48,7 +48,7 @@ template <class Scene, class M, class Conv, class Obs = null_observer>
     Scene& scene, typename Scene::positions_type& x, M&& minimizer, const Conv& conv,
     typename Scene::scalar_type phi_target, double dphi = 1e-4, Obs&& observer = {}) {
   using S = typename Scene::scalar_type;
-  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
+  detail::relaxation_arguments<Scene, M, Conv, constant_volume>::check();
   static_assert(Observer<std::remove_cvref_t<Obs>, relax_record<Scene::dim, S>, Scene>,
                 "the observer must be callable as observer(record, scene, x) with a relax_record");
   if (!(dphi > 0)) detail::throw_invalid("compression step dphi is ", dphi, "; it must be > 0");

@@ -3,7 +3,7 @@
 /// The contracts of protocols: an *ensemble* says what is held fixed while a configuration
 /// relaxes (it makes the objective and adds its own convergence criterion); an *observer* is
 /// called after every step of a protocol with the step's record. Protocols check their arguments
-/// with detail::check_relaxation_arguments, so a misuse fails at the first line of the protocol
+/// with detail::relaxation_arguments, so a misuse fails at the first line of the protocol
 /// with a message that names it.
 ///
 /// Models: constant_volume, constant_pressure (protocol/ensemble.hpp); null_observer
@@ -36,11 +36,11 @@ namespace detail {
 
 /// The argument checks of every relaxing protocol, first line of its body: each names the
 /// mistake and the fix (a swapped minimizer and policy, a policy that is not one, an ensemble
-/// the scene cannot take).
+/// the scene cannot take). A class template, so that its assertions fire as the protocol's body
+/// is read, before any error its misuse would cause further down.
 template <class Scene, class M, class Conv, class E>
-constexpr void check_relaxation_arguments() {
-  using M0 = std::remove_cvref_t<M>;
-  static_assert(Minimizer<M0>,
+struct relaxation_arguments {
+  static_assert(Minimizer<std::remove_cvref_t<M>>,
                 "the minimizer argument is not a minimizer: pass fire, fire2 or conjugate_gradient, in the order "
                 "(scene, x, minimizer, convergence policy, ...)");
   static_assert(ConvergencePolicy<std::remove_cvref_t<Conv>, detail::objective_archetype<typename Scene::scalar_type>>,
@@ -49,7 +49,9 @@ constexpr void check_relaxation_arguments() {
   static_assert(Ensemble<std::remove_cvref_t<E>, Scene>,
                 "the ensemble argument is not an ensemble for this scene: pass constant_volume{} or "
                 "constant_pressure<S>{P} (constant pressure needs a boundary whose volume can change)");
-}
+  static constexpr void check() noexcept {}
+};
+
 
 }  // namespace detail
 

@@ -17,7 +17,7 @@
 #include "../core/random.hpp"
 #include "../core/vector.hpp"
 #include "../dispersity/concepts.hpp"
-#include "../neighbor/detail/cell_grid.hpp"
+#include "../neighbor/cell_grid.hpp"
 
 namespace jampack {
 
@@ -50,7 +50,6 @@ class hard_sphere_mc {
   }
 
   S max_displacement() const noexcept { return m_delta; }
-  void set_max_displacement(S d) { m_delta = d; }
   const hard_sphere_mc_statistics& statistics() const noexcept { return m_stats; }
   void reset_statistics() noexcept { m_stats = {}; }
 
@@ -106,17 +105,7 @@ class hard_sphere_mc {
   }
 
  private:
-  int cell_index(const vector_t<dim, S>& y) const {
-    const vector_t<dim, S> s = m_box.fractional(y);
-    int c = 0;
-    for (int k = dim - 1; k >= 0; --k) {
-      const S w = s[k] - detail::floor_fast(s[k]);
-      int ck = static_cast<int>(w * m_grid.shape()[k]);
-      ck = ck >= m_grid.shape()[k] ? m_grid.shape()[k] - 1 : (ck < 0 ? 0 : ck);
-      c = c * m_grid.shape()[k] + ck;
-    }
-    return c;
-  }
+  int cell_index(const vector_t<dim, S>& y) const { return m_grid.cell_of_point(m_box, y); }
   void rebuild() {
     m_grid.build(m_x, m_box, m_sizes.max_diameter());
     m_cells.assign(static_cast<std::size_t>(m_grid.cell_count()), {});
@@ -156,7 +145,7 @@ class hard_sphere_mc {
   rng m_rng;
   S m_delta;
   hard_sphere_mc_statistics m_stats;
-  detail::cell_grid<dim> m_grid;
+  cell_grid<dim> m_grid;
   std::vector<std::vector<index_type>> m_cells;
   std::vector<int> m_cell_of;
 };

@@ -110,7 +110,7 @@ template <class Scene, class M, class Conv>
                                                            M&& minimizer, const Conv& conv,
                                                            const jamming_parameters& p = {}) {
   using S = typename Scene::scalar_type;
-  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
+  detail::relaxation_arguments<Scene, M, Conv, constant_volume>::check();
   detail::check_jamming(p);
   jamming_result<S> out;
   const S n = S(particle_count(x));

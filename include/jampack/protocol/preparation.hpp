@@ -26,7 +26,7 @@ template <class Scene, class M, class Conv>
 [[nodiscard]] bool remove_overlaps(Scene& scene, typename Scene::positions_type& x, M&& minimizer, const Conv& conv,
                      typename Scene::scalar_type phi, double margin = 1e-4) {
   using S = typename Scene::scalar_type;
-  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
+  detail::relaxation_arguments<Scene, M, Conv, constant_volume>::check();
   auto rec = rapid_quench(scene, x, minimizer, conv, phi * S(1 + margin));
   set_packing_fraction(scene, x, phi);
   return rec.relaxation.value / S(particle_count(x)) < S(1e-20);
@@ -55,7 +55,7 @@ template <class Scene, class M, class Conv>
                                                                    M&& minimizer, const Conv& conv,
                                                                    const preparation_parameters& p, std::uint64_t seed) {
   using S = typename Scene::scalar_type;
-  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
+  detail::relaxation_arguments<Scene, M, Conv, constant_volume>::check();
   preparation_result<S> out;
   if (!remove_overlaps(scene, x, minimizer, conv, S(p.phi_hard_spheres)))
     detail::throw_invalid("hard-sphere density ", p.phi_hard_spheres, " is too dense to remove every overlap");
@@ -102,7 +102,7 @@ template <class Scene, class M, class Conv>
                                                                     M&& minimizer, const Conv& conv,
                                                                     const annealing_parameters& p) {
   using S = typename Scene::scalar_type;
-  detail::check_relaxation_arguments<Scene, M, Conv, constant_volume>();
+  detail::relaxation_arguments<Scene, M, Conv, constant_volume>::check();
   annealing_result<S> out;
   const S phi0 = packing_fraction(scene, x);
   if (!(S(p.phi) > phi0)) detail::throw_invalid("annealing density ", p.phi, " is not above the start ", phi0);

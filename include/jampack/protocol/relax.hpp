@@ -35,7 +35,7 @@ template <class Scene, class M, class Conv, class E = constant_volume>
 [[nodiscard]] relax_record<Scene::dim, typename Scene::scalar_type> relax(Scene& scene, typename Scene::positions_type& x,
                                                                           M&& minimizer, const Conv& conv,
                                                                           const E& ensemble = {}) {
-  detail::check_relaxation_arguments<Scene, M, Conv, E>();
+  detail::relaxation_arguments<Scene, M, Conv, E>::check();
   relax_record<Scene::dim, typename Scene::scalar_type> rec;
   auto objective = ensemble.objective(scene, x);
   rec.relaxation = minimizer.minimize(objective, ensemble.convergence(conv));

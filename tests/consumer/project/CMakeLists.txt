@@ -1,5 +1,16 @@
+# A research code using the installed jampack: find_package, the library target, and the opt-in
+# SIMD target jampack::native. The programs are the ones docs/using.md shows.
 cmake_minimum_required(VERSION 3.20)
 project(jampack_consumer LANGUAGES CXX)
 find_package(jampack CONFIG REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE jampack::jampack)
+add_executable(relax_pd_hertzian_2d relax_pd_hertzian_2d.cpp)
+target_link_libraries(relax_pd_hertzian_2d PRIVATE jampack::jampack)
+add_executable(aqs_with_csv_observer aqs_with_csv_observer.cpp)
+target_link_libraries(aqs_with_csv_observer PRIVATE jampack::native)
+add_executable(user_potential user_potential.cpp)
+target_link_libraries(user_potential PRIVATE jampack::native)
+foreach(t consumer relax_pd_hertzian_2d aqs_with_csv_observer user_potential)
+  target_compile_options(${t} PRIVATE -O2 -Wall -Wextra)
+endforeach()

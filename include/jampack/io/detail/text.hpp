@@ -5,7 +5,9 @@
 /// bounded line reader, so that no input (a 10 GB file of garbage, a header declaring 10^12
 /// atoms, an endless stream) makes a reader allocate or read more than the file can justify.
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -18,7 +20,9 @@
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <vector>
 
+#include "../../core/atomic_file.hpp"
 #include "../../core/error.hpp"
 
 namespace jampack::detail {
@@ -170,29 +174,36 @@ inline bool is_label(const std::string& s) {
   return true;
 }
 
+/// The whitespace-separated words of a line up to its first '#' (a comment). Whitespace is the
+/// "C" locale's: what `std::istream >> std::string` skips, without a stream per line (the
+/// readers' hot loop).
+inline std::vector<std::string> split_words(const std::string& line) {
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; };
+  const std::size_t end = std::min(line.find('#'), line.size());
+  std::vector<std::string> w;
+  for (std::size_t p = 0; p < end;) {
+    while (p < end && space(line[p])) ++p;
+    const std::size_t b = p;
+    while (p < end && !space(line[p])) ++p;
+    if (p > b) w.emplace_back(line, b, p - b);
+  }
+  return w;
+}
+
+template <class S>
+S need_scalar(const std::string& tok, const std::string& what, const std::string& path, long long line) {
+  S v{};
+  if (!parse_scalar(tok, v)) throw_invalid(path, ":", line, ": ", what, " '", shown(tok), "' is not a number");
+  using std::isfinite;
+  if (!isfinite(v)) throw_invalid(path, ":", line, ": ", what, " is ", shown(tok), "; it must be finite");
+  return v;
+}
+
 /// Writes `content` to `path` atomically: into a sibling temporary file, then rename.
 inline void write_file_atomically(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / (target.filename().string() + ".jampack-partial");
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw_invalid("cannot open '", tmp.string(), "' for writing");
-    out << content;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw_invalid("writing '", path, "' failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw_invalid("cannot move the finished file into place at '", path, "'");
-  }
+  atomic_file out(path);
+  out.stream() << content;
+  out.commit();
 }
 
 /// Opens `path` for reading as a seekable stream (so a line_reader knows its size). A directory

@@ -130,7 +130,6 @@ class packed_pairs {
   }
   const double* position_rows() const noexcept { return m_x.data(); }
   /// Particle of a real slot (-1 for the empty rows of the last slice).
-  index_type particle(index_type slot) const noexcept { return m_particle[static_cast<std::size_t>(slot)]; }
 
   /// Packs the half list `begin`/`neighbors` (row i: partners j > i, `codes` their images) of
   /// n particles, rows taken in `order`.

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Binning of particles into cells of the (possibly sheared) periodic cell, in fractional
+/// The cell grid shared by the neighbor lists, the hard-sphere Monte Carlo and the random
+/// configurations: binning of particles into cells of the (possibly sheared) periodic cell, in fractional
 /// coordinates. A pair closer than `range` differs by at most one cell along each axis because
 /// each axis gets n_k = floor(w_k / range) cells, w_k the width of the cell across axis k
 /// (w_k = 1 / |row k of h^-1|). Axes with fewer than 3 cells are scanned whole, so no pair is
@@ -11,12 +12,12 @@
 #include <cmath>
 #include <vector>
 
-#include "../../boundary/concepts.hpp"
-#include "../../core/config.hpp"
-#include "../../core/scalar.hpp"
-#include "../../core/vector.hpp"
+#include "../boundary/concepts.hpp"
+#include "../core/config.hpp"
+#include "../core/scalar.hpp"
+#include "../core/vector.hpp"
 
-namespace jampack::detail {
+namespace jampack {
 
 template <int Dim>
 class cell_grid {
@@ -41,14 +42,7 @@ class cell_grid {
     m_cell_of.resize(static_cast<std::size_t>(np));
     m_begin.assign(static_cast<std::size_t>(m_total) + 1, 0);
     for (index_type i = 0; i < np; ++i) {
-      const vector_t<Dim, S> s = box.fractional(x.col(i).eval());
-      int c = 0;
-      for (int k = Dim - 1; k >= 0; --k) {
-        const S w = s[k] - detail::floor_fast(s[k]);  // wrapped into [0, 1)
-        int ck = static_cast<int>(w * m_n[k]);
-        ck = ck >= m_n[k] ? m_n[k] - 1 : (ck < 0 ? 0 : ck);
-        c = c * m_n[k] + ck;
-      }
+      const int c = cell_of_point(box, x.col(i).eval());
       m_cell_of[static_cast<std::size_t>(i)] = c;
       ++m_begin[static_cast<std::size_t>(c) + 1];
     }
@@ -57,6 +51,20 @@ class cell_grid {
     std::vector<index_type> fill(m_begin.begin(), m_begin.end() - 1);
     for (index_type i = 0; i < np; ++i)
       m_particles[static_cast<std::size_t>(fill[m_cell_of[static_cast<std::size_t>(i)]]++)] = i;
+  }
+
+  /// The cell of any point y (wrapped into the periodic cell): the rule build() bins by.
+  template <class Box, class S>
+  int cell_of_point(const Box& box, const vector_t<Dim, S>& y) const {
+    const vector_t<Dim, S> s = box.fractional(y);
+    int c = 0;
+    for (int k = Dim - 1; k >= 0; --k) {
+      const S w = s[k] - detail::floor_fast(s[k]);  // wrapped into [0, 1)
+      int ck = static_cast<int>(w * m_n[k]);
+      ck = ck >= m_n[k] ? m_n[k] - 1 : (ck < 0 ? 0 : ck);
+      c = c * m_n[k] + ck;
+    }
+    return c;
   }
 
   int cell_count() const noexcept { return m_total; }
@@ -100,4 +108,4 @@ class cell_grid {
   std::vector<index_type> m_particles;
 };
 
-}  // namespace jampack::detail
+}  // namespace jampack
