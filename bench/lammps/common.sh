@@ -1,9 +1,14 @@
 # Shared by bench/lammps/run.sh and compare_aqs.sh (source it): the tabulated harmonic pair and
 # the head of every LAMMPS input on a jampack BD packing.
 
-# write_harmonic_table <file>: V(r) = (1/2)(1 - r/D)^2 and -dV/dr = (1 - r/D)/D on 20000 points of
-# [1e-3 D, D] for the three BD pairs (LAMMPS has no harmonic/cut style; `pair_style table spline`
-# interpolates the tabulated quadratic to ~1e-14).
+# write_harmonic_table <file>: V(r) = (1/2)(1 - r/D)^2 and -dV/dr = (1 - r/D)/D (0 beyond D) on
+# 20000 points of [1e-3 D, D (1 + 4e-15)] for the three BD pairs (LAMMPS has no harmonic/cut style
+# in Debian's build; `pair_style table spline` interpolates the tabulated quadratic to ~1e-14).
+# The table ends a few ulps beyond D, and the pair cutoff is the table's end (pair_coeff gives no
+# cutoff): LAMMPS aborts with "Pair distance > table outer cutoff" when a pair lies within an ulp
+# or two of the cutoff (its table index rounds up to the last point), and relaxed packings hold
+# such pairs at r = D to the ulp (contacts about to open). Pairs in (D, D (1 + 4e-15)) get V = 0
+# and |f| < 4e-15 / D, below every tolerance used here.
 write_harmonic_table() {
   python3 - "$1" <<'PY'
 import sys
@@ -11,17 +16,49 @@ points = 20000
 with open(sys.argv[1], "w") as out:
     out.write("# harmonic V(r) = (1/2)(1 - r/D)^2 for r < D (jampack bench/lammps/common.sh)\n")
     for name, d in (("BD11", 1.0), ("BD12", 1.2), ("BD22", 1.4)):
-        rlo = 1e-3 * d
-        out.write(f"\n{name}\nN {points} R {rlo!r} {d!r}\n\n")
+        rlo, rhi = 1e-3 * d, d * (1 + 4e-15)
+        assert rhi > d
+        out.write(f"\n{name}\nN {points} R {rlo!r} {rhi!r}\n\n")
         for k in range(points):
-            r = rlo + (d - rlo) * k / (points - 1)
-            delta = 1.0 - r / d
+            r = rlo + (rhi - rlo) * k / (points - 1)
+            delta = max(0.0, 1.0 - r / d)
             out.write(f"{k + 1} {r!r} {0.5 * delta * delta!r} {delta / d!r}\n")
 PY
 }
 
-# lammps_head <packing.data> <table>: units, the packing, the tabulated pair, a Verlet list of
-# skin 0.1 checked every step (jampack's default skin).
+# require_lammps <script name>: exits 0 (skipping) with the install command when $LMP (default
+# lmp) is not on PATH; REQUIRE_LAMMPS=1 makes that an error (exit 1) instead.
+require_lammps() {
+  local lmp=${LMP:-lmp}
+  command -v "$lmp" > /dev/null 2>&1 && return 0
+  cat >&2 <<MSG
+$1: LAMMPS ('$lmp') is not installed, so there is nothing to compare with.
+  Install Debian's serial build:  sudo apt-get update && sudo apt-get install -y lammps   (provides lmp)
+  or point LMP at another binary:  LMP=/path/to/lmp $1 ...
+MSG
+  if [ "${REQUIRE_LAMMPS:-0}" = 1 ]; then exit 1; fi
+  echo "$1: skipped (no LAMMPS)" >&2
+  exit 0
+}
+
+# box_length <packing.data> <lo-hi keyword, e.g. zlo>: the box length at full precision (awk's
+# print keeps 6 digits, which put the LAMMPS strain step off by 2.5e-6 relative).
+box_length() {
+  python3 - "$1" "$2" <<'PY'
+import sys
+for line in open(sys.argv[1]):
+    w = line.split()
+    if len(w) >= 4 and w[2] == sys.argv[2]:
+        print(repr(float(w[1]) - float(w[0])))
+        break
+else:
+    sys.exit(f"box_length: no '{sys.argv[2]}' line in {sys.argv[1]}")
+PY
+}
+
+# lammps_head <packing.data> <table>: units, the packing, the tabulated pair (cutoff: the table's
+# outer end, see write_harmonic_table), a Verlet list of skin 0.1 checked every step (jampack's
+# default skin).
 lammps_head() {
   cat <<IN
 units lj
@@ -29,9 +66,9 @@ atom_style sphere
 boundary p p p
 read_data $1
 pair_style table spline 20000
-pair_coeff 1 1 $2 BD11 1.0
-pair_coeff 1 2 $2 BD12 1.2
-pair_coeff 2 2 $2 BD22 1.4
+pair_coeff 1 1 $2 BD11
+pair_coeff 1 2 $2 BD12
+pair_coeff 2 2 $2 BD22
 neighbor 0.1 bin
 neigh_modify delay 0 every 1 check yes
 IN

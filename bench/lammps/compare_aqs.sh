@@ -6,13 +6,16 @@
 #
 # One relaxed 3D BD harmonic packing at phi = 0.66 (bench-write-packing), then `steps` strain
 # steps of dgamma = 1e-4, each relaxed until the max force component is below 1e-14:
-#   - constant volume: LAMMPS CG and FIRE (`min_modify norm max`; change_box ... remap for the
-#     affine step), jampack CG, FIRE and FIRE 2.0;
+#   - constant volume (`min_modify norm max`; change_box ... remap for the affine step): LAMMPS
+#     CG with its default line search (quadratic) and with `min_modify line forcezero`, LAMMPS
+#     FIRE at its default timestep 0.005 and at jampack's 0.05 (tmax 10, so dt_max = 0.5 as in
+#     jampack; LAMMPS' `fire` is the 2020 FIRE of Guenole et al., jampack's `fire2`); jampack CG,
+#     FIRE and FIRE 2.0;
 #   - constant pressure P (default 1e-3): LAMMPS CG with `fix box/relax iso P`, jampack CG and
 #     FIRE minimizing the enthalpy (and |P - P*|/P* < 1e-4).
 # LAMMPS' harmonic pair is tabulated (pair_style table spline; energies match to ~1e-14).
 # Prints per-step CPU seconds, force evaluations and the residual reached; LAMMPS' stop reasons.
-# Skips (exit 0) where lmp is not installed.
+# Skips (exit 0) with the apt-get command where lmp is not installed (REQUIRE_LAMMPS=1: exit 1).
 set -euo pipefail
 . "$(dirname "$0")/common.sh"
 build=${1:-build}
@@ -20,10 +23,7 @@ n=${2:-2000}
 steps=${3:-20}
 P=${4:-1e-3}
 lmp=${LMP:-lmp}
-if ! command -v "$lmp" > /dev/null 2>&1; then
-  echo "bench/lammps/compare_aqs.sh: '$lmp' not found; skipping the LAMMPS comparison (install lammps or set LMP)"
-  exit 0
-fi
+require_lammps bench/lammps/compare_aqs.sh
 for prog in bench-write-packing jampack-shear; do
   [ -x "$build/bin/$prog" ] || { echo "compare_aqs.sh: $build/bin/$prog missing (cmake --build $build --target benchmarks jampack-shear)" >&2; exit 1; }
 done
@@ -31,7 +31,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$build/bin/bench-write-packing" relaxed "$n" "$work/packing.data" > /dev/null
 gmax=$(python3 -c "print($steps * 1e-4)")
-lz=$(awk '/zlo zhi/ {print $2 - $1}' "$work/packing.data")
+lz=$(box_length "$work/packing.data" zlo)
 dxz=$(python3 -c "print(repr(1e-4 * $lz))")
 
 write_harmonic_table "$work/harmonic.table"
@@ -94,7 +94,10 @@ echo "LAMMPS: $("$lmp" -h 2>/dev/null | sed -n 's/^Large-scale Atomic\/Molecular
 echo "N $n, phi 0.66, dgamma 1e-4, $steps steps, max force component < 1e-14"
 echo "-- constant volume"
 lammps_run lammps-cg cg ""
-lammps_run lammps-fire fire ""
+lammps_run lammps-cg-forcezero cg "min_modify line forcezero"
+lammps_run lammps-fire-dt0.005 fire ""
+lammps_run lammps-fire-dt0.05 fire "timestep 0.05
+min_modify tmax 10"
 jampack_run jampack-cg cg
 jampack_run jampack-fire fire
 jampack_run jampack-fire2 fire2

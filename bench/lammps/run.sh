@@ -9,7 +9,13 @@
 # quadratic to ~1e-14), and runs `steps` force evaluations on the frozen packing (no time
 # integration, so the atoms do not move; a Verlet list with the same 0.1 skin is built once).
 # Prints LAMMPS' and jampack's energies and pressures, and the Pair time per evaluation per
-# particle from LAMMPS' timing breakdown. Skips (exit 0) where lmp is not installed.
+# particle from LAMMPS' timing breakdown. Skips (exit 0) with the apt-get command where lmp is not
+# installed (REQUIRE_LAMMPS=1: exit 1).
+#
+# Like for like: LAMMPS tallies energy and virial only on thermo steps, so with `thermo $steps`
+# its Pair time is force-only, while jampack's evaluate always computes energy and virial.
+# ENERGY_EVERY_STEP=1 adds a per-step energy tally (fix ave/time on pe and press every step), the
+# setting that compares with jampack's figures.
 set -euo pipefail
 . "$(dirname "$0")/common.sh"
 
@@ -18,11 +24,7 @@ kind=${2:-relaxed}
 n=${3:-2000}
 steps=${4:-1000}
 lmp=${LMP:-lmp}
-
-if ! command -v "$lmp" > /dev/null 2>&1; then
-  echo "bench/lammps/run.sh: '$lmp' not found; skipping the LAMMPS comparison (install lammps or set LMP)"
-  exit 0
-fi
+require_lammps bench/lammps/run.sh
 writer="$build/bin/bench-write-packing"
 if [ ! -x "$writer" ]; then
   echo "bench/lammps/run.sh: $writer missing; run: cmake --build $build --target benchmarks" >&2
@@ -40,6 +42,7 @@ cat > "$work/in.pair" <<IN
 $(lammps_head "$work/packing.data" "$work/harmonic.table")
 thermo_style custom step pe press
 thermo_modify format float %.17g
+$( [ "${ENERGY_EVERY_STEP:-0}" = 1 ] && printf 'variable e equal pe\nvariable p equal press\nfix tally all ave/time 1 1 1 v_e v_p\n' )
 thermo $steps
 run $steps
 IN
