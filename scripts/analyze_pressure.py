@@ -1,14 +1,19 @@
 #!/usr/bin/python3
 """Tables and fits of the constant-pressure validation (scripts/validate_pressure.sh).
 
-usage: analyze_pressure.py [out/validation] [plot.png]   (PLOT_LABELS="a b" limits the plot)
+usage: analyze_pressure.py [out/validation] [plot.png]   (PLOT_LABELS="a b" limits the plot;
+       FIT_PMIN / FIT_PMAX limit the fits to runs with FIT_PMIN <= P <= FIT_PMAX)
 
 Reads cp_<label>_<P>.txt summaries (and .csv series) and prints markdown: one row per run
 (phi_initial, phi_s, dilation phi_initial - phi_s, sigma_xz_s, mu_s, steps, wall time), then the
-fits of the paper, over the runs that reached a steady state:
+fits of the paper over *every* run in the pressure range, whether or not the program's drift
+test declared it steady (the "steady" column; at gamma_max = 0.5 none passed it): the window
+means over gamma >= 0.3 stand in for the steady state.
   mu_s = mu_0 - c P^beta           (least squares; beta on a fine grid, mu_0 and c linear)
   P_s  = P_0 (phi_s / phi_c - 1)   (linear least squares in phi_s)
-Pressures in epsilon / D_small^3; multiply by 1.728 for the paper's epsilon / <D>^3 (BD).
+The fits depend on the pressure range (docs/validation.md gives P <= 1e-3 and P >= 1e-3).
+Pressures in epsilon / D_small^3; "x1.728" converts to epsilon / <D>^3, the unit the paper's BD
+pressures appear to use (docs/units.md, where that basis is questioned).
 Uses Debian's numpy and matplotlib (/usr/bin/python3).
 """
 import glob
@@ -79,6 +84,11 @@ def main(folder, png):
               f"{float(s['mu_peak']):.3f} ({float(s['mu_peak_gamma']):.3f}) | {s.get('steady_state', '-')} | "
               f"{s.get('steps', '-')} | {float(s['wall_s']):.0f} | {s['status']} |")
         steady.append((label, p, phi[0], w["pressure"][0], mu[0]))
+    pmin = float(os.environ.get("FIT_PMIN", "0"))
+    pmax = float(os.environ.get("FIT_PMAX", "inf"))
+    steady = [r for r in steady if pmin <= r[1] <= pmax]
+    if pmin > 0 or pmax < float("inf"):
+        print(f"\nfits over {pmin:g} <= P <= {pmax:g} only ({len(steady)} runs)")
     groups = {"all": steady}
     for r in steady:
         groups.setdefault(r[0].split("_")[0], []).append(r)
