@@ -2,6 +2,7 @@
 /// \file
 /// Configuration files by extension: `.xyz` is extended XYZ, anything else LAMMPS data.
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -48,14 +49,15 @@ void write_configuration(const std::string& path, const configuration_record<S>&
   std::string line;
   if (detail::is_xyz_path(path)) {
     std::getline(in, line);
-    std::getline(in, line);  // the comment line holds the key=value pairs
-    for (const auto& w : detail::split_words(line))
-      if (w == "dim=2") return 2;
+    std::getline(in, line);  // the comment line holds the key=value pairs (values may be quoted)
+    for (const auto& [key, value] : detail::xyz_pairs(line, path))
+      if (key == "dim") return value == "2" ? 2 : 3;
     return 3;
   }
-  std::getline(in, line);
+  std::getline(in, line);  // the title: jampack's key/value pairs follow the word `jampack`
   const auto w = detail::split_words(line);
-  for (std::size_t k = 0; k + 1 < w.size(); ++k)
+  const auto mark = std::find(w.begin(), w.end(), "jampack");
+  for (auto k = static_cast<std::size_t>(mark - w.begin()) + 1; k + 1 < w.size(); k += 2)
     if (w[k] == "dim") return w[k + 1] == "2" ? 2 : 3;
   return 3;
 }
