@@ -41,10 +41,10 @@ endforeach()
 
 # The suite builds portable (no -march): the generic loop everywhere, as a reference. The
 # programs and benchmarks build with -march=native (JAMPACK_NATIVE) and run the SIMD kernel,
-# so its physics is tested again in that build: forces against the energy, and the packed
-# kernel against the generic loop.
+# so its physics is tested again in that build: forces against the energy, the packed kernel
+# against the generic loop, and the lanes' compensated sums against their bound.
 if(JAMPACK_NATIVE)
-  foreach(rel scene/forces scene/packed_kernel)
+  foreach(rel scene/forces scene/packed_kernel core/simd)
     string(REPLACE "/" "_" name ${rel})
     jampack_add_test(test_native_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${rel}.test.cpp ${JAMPACK_NATIVE_FLAGS})
   endforeach()

@@ -2,6 +2,9 @@
 // (lanes_scalar): it is blocked_sum (core/compensated_sum.hpp) run lane by lane, and with one
 // lane its value is blocked_sum's bit for bit, for every block length and term count (a partial
 // last block included); on terms that plain addition gets wrong it keeps the exact sum.
+// On the build's native lanes (one lane here; AVX2 or AVX-512 where CMake builds this file again
+// with JAMPACK_NATIVE), W terms a tick, the sum over lanes of cancelling terms whose exact sum is
+// known in integers is within blocked_sum's bound, 2 eps |sum| + Block eps sum|terms|.
 
 #include <doctest/doctest.h>
 
@@ -10,8 +13,12 @@
 #include <jampack/core/simd.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
 using namespace jampack;
@@ -77,4 +84,46 @@ TEST_CASE("lane_sums starts at zero and value() of nothing is +0") {
   lanes.value(out);
   CHECK(same_bits(out[0], 0.0));
   CHECK(same_bits(out[1], 0.0));
+}
+
+TEST_CASE("lane_sums on the native lanes is within blocked_sum's bound of the exact sum of cancelling terms") {
+  using L = detail::native_lanes;
+  constexpr int W = L::width;
+  const std::string lanes_name = L::name();
+  CAPTURE(lanes_name);
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    // terms k 2^-30 with integers |k| < 2^52, +m and -m shuffled, small ones between: the exact
+    // sum is an integer sum, its double one rounding
+    rng r(seed);
+    std::vector<std::int64_t> m;
+    for (int i = 0; i < 3000 * W; ++i) {
+      const auto big = static_cast<std::int64_t>(r.below(std::uint64_t(1) << 52));
+      m.push_back(big);
+      m.push_back(-big);
+      m.push_back(static_cast<std::int64_t>(r.below(1u << 20)) - (1 << 19));
+    }
+    for (std::size_t i = m.size() - 1; i > 0; --i) std::swap(m[i], m[r.below(i + 1)]);
+    __extension__ __int128 exact_units = 0;
+    double abs_sum = 0;
+    detail::lane_sums<L, 1, 32> lanes;
+    alignas(64) double rows[4 * W] = {};  // W rows (x y z w): the terms go in the x column
+    for (std::size_t i = 0; i < m.size(); i += W) {
+      for (int l = 0; l < W; ++l) {
+        rows[4 * l] = static_cast<double>(m[i + std::size_t(l)]) * 0x1p-30;
+        exact_units += m[i + std::size_t(l)];
+        abs_sum += std::fabs(rows[4 * l]);
+      }
+      typename L::vec x, y, z;
+      typename L::tag w;
+      L::load_rows(rows, x, y, z, w);
+      lanes[0] = lanes[0] + x;
+      lanes.tick();
+    }
+    std::array<double, 1> out{};
+    lanes.value(out);
+    const double exact = static_cast<double>(static_cast<long double>(exact_units)) * 0x1p-30;
+    CAPTURE(seed);
+    CHECK(std::fabs(out[0] - exact) <= 2 * eps * std::fabs(exact) + 32 * eps * abs_sum);
+  }
 }
