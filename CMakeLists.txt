@@ -84,3 +84,21 @@ endif()
 if(JAMPACK_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+
+# ---- API reference: cmake --build build --target docs (Doxygen over the /// comments) ----
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND AND JAMPACK_TOP_LEVEL)
+  set(DOXYGEN_PROJECT_NAME jampack)
+  set(DOXYGEN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/docs)
+  set(DOXYGEN_GENERATE_LATEX NO)
+  set(DOXYGEN_RECURSIVE YES)
+  set(DOXYGEN_EXCLUDE_SYMBOLS detail)
+  set(DOXYGEN_WARN_IF_UNDOCUMENTED NO)  # private helpers carry no /// brief by design
+  set(DOXYGEN_WARN_AS_ERROR NO)
+  set(DOXYGEN_QUIET YES)
+  set(DOXYGEN_STRIP_FROM_INC_PATH ${PROJECT_SOURCE_DIR}/include)
+  set(DOXYGEN_STRIP_FROM_PATH ${PROJECT_SOURCE_DIR}/include)
+  set(DOXYGEN_USE_MDFILE_AS_MAINPAGE ${PROJECT_SOURCE_DIR}/docs/using.md)
+  doxygen_add_docs(docs ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/docs/using.md
+                   COMMENT "API reference in build/docs/html")
+endif()

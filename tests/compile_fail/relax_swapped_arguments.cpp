@@ -1,12 +1,10 @@
 // relax with the minimizer and the convergence policy swapped: the first error names the order.
-#include <jampack/jampack.hpp>
+#include "fixture.hpp"
 
 int main() {
   using namespace jampack;
-  using box = lees_edwards_box<3, double>;
-  scene<harmonic<double>, monodisperse<double>, box, all_pairs> s(harmonic<double>{}, {}, box(box::vector_type::Constant(10.0)));
-  positions_t<3, double> x = positions_t<3, double>::Zero(3, 2);
-  x(0, 1) = 0.9;
+  auto s = fixture::scene();
+  auto x = fixture::positions();
   fire minimizer;
   (void)relax(s, x, max_force_below{1e-14}, minimizer);
 }
