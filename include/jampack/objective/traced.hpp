@@ -28,6 +28,8 @@ class traced_objective {
   scalar_type pressure_error() const { return m_inner.pressure_error(); }
   scalar_type value_rounding() const { return m_inner.value_rounding(); }
   long evaluations() const { return m_inner.evaluations(); }
+  /// The wrapped objective, to inspect (its positions, its own counts).
+  const Inner& inner() const noexcept { return m_inner; }
 
  private:
   Inner m_inner;

@@ -31,11 +31,13 @@ typename Box::scalar_type strain_of(const Box& box) {
 
 /// Relax x in place at the box's current shape and strain, in the ensemble given (constant
 /// volume by default), until `conv` holds (and the ensemble's own criterion, e.g. the pressure).
+/// Throws invalid_input, before any work, if x cannot be simulated in the scene (scene::check).
 template <class Scene, class M, class Conv, class E = constant_volume>
 [[nodiscard]] relax_record<Scene::dim, typename Scene::scalar_type> relax(Scene& scene, typename Scene::positions_type& x,
                                                                           M&& minimizer, const Conv& conv,
                                                                           const E& ensemble = {}) {
   detail::relaxation_arguments<Scene, M, Conv, E>::check();
+  scene.check(x);  // N >= 2, sizes for N particles, finite coordinates, box wide enough: else invalid_input
   relax_record<Scene::dim, typename Scene::scalar_type> rec;
   auto objective = ensemble.objective(scene, x);
   rec.relaxation = minimizer.minimize(objective, ensemble.convergence(conv));
