@@ -57,25 +57,28 @@ class fire : public stepping_minimizer<fire> {
       auto q = obj.state();
       const Eigen::Index n = q.size();
       {
+        // locals, not members: stores through the state pointers could alias the members, and
+        // the compiler would reload them every element instead of vectorizing the pass
+        const S dt = m_dt, keep_v = m_keep_v, add_f = m_add_f, half_dt2 = dt * dt / 2;
         const S* f = obj.forces().data();
         S* vp = m_v.data();
         S* fo = m_f_old.data();
         S* xp = q.data();
-        const S half_dt2 = m_dt * m_dt / 2;
         if (m_p.max_step > 0) {
+          S* st = m_step.data();
           for (Eigen::Index k = 0; k < n; ++k) {
-            vp[k] = m_keep_v * vp[k] + m_add_f * f[k];
-            m_step[k] = m_dt * vp[k] + half_dt2 * f[k];
+            vp[k] = keep_v * vp[k] + add_f * f[k];
+            st[k] = dt * vp[k] + half_dt2 * f[k];
             fo[k] = f[k];
           }
           detail::cap_step(m_step, m_p.max_step);
           q += m_step;
         } else {
           for (Eigen::Index k = 0; k < n; ++k) {
-            const S vk = m_keep_v * vp[k] + m_add_f * f[k];
+            const S vk = keep_v * vp[k] + add_f * f[k];
             vp[k] = vk;
             fo[k] = f[k];
-            xp[k] += m_dt * vk + half_dt2 * f[k];
+            xp[k] += dt * vk + half_dt2 * f[k];
           }
         }
       }

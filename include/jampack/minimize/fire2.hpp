@@ -81,14 +81,17 @@ class fire2 : public stepping_minimizer<fire2> {
       ++m_iteration;
       // semi-implicit Euler v += dt F, mixing v <- (1 - alpha) v + alpha |v| F/|F|, x += dt v;
       // |v + dt F|^2 follows from the sums above, so all of it is one more pass
+      // locals, not members, in the pass: stores through the state pointers could alias them
+      const S dt = m_dt, alpha = m_alpha;
       const S keep_v = back > 0 ? S(0) : S(1);
-      const S kicked = sqrt(std::max(S(0), keep_v * vv + 2 * m_dt * p + m_dt * m_dt * ff));
-      const S mix_f = ff > 0 ? m_alpha * kicked / sqrt(ff) : S(0);
-      const S c_v = (1 - m_alpha) * keep_v, c_f = (1 - m_alpha) * m_dt + mix_f;
+      const S kicked = sqrt(std::max(S(0), keep_v * vv + 2 * dt * p + dt * dt * ff));
+      const S mix_f = ff > 0 ? alpha * kicked / sqrt(ff) : S(0);
+      const S c_v = (1 - alpha) * keep_v, c_f = (1 - alpha) * dt + mix_f;
       if (m_p.max_step > 0) {
+        S* st = m_step.data();
         for (Eigen::Index k = 0; k < n; ++k) {
           const S vk = c_v * vp[k] + c_f * f[k];
-          m_step[k] = m_dt * vk - back * vp[k];
+          st[k] = dt * vk - back * vp[k];
           vp[k] = vk;
         }
         detail::cap_step(m_step, m_p.max_step);
@@ -96,7 +99,7 @@ class fire2 : public stepping_minimizer<fire2> {
       } else {
         for (Eigen::Index k = 0; k < n; ++k) {
           const S vk = c_v * vp[k] + c_f * f[k];
-          xp[k] += m_dt * vk - back * vp[k];
+          xp[k] += dt * vk - back * vp[k];
           vp[k] = vk;
         }
       }
