@@ -98,7 +98,5 @@ if(DOXYGEN_FOUND AND JAMPACK_TOP_LEVEL)
   set(DOXYGEN_QUIET YES)
   set(DOXYGEN_STRIP_FROM_INC_PATH ${PROJECT_SOURCE_DIR}/include)
   set(DOXYGEN_STRIP_FROM_PATH ${PROJECT_SOURCE_DIR}/include)
-  set(DOXYGEN_USE_MDFILE_AS_MAINPAGE ${PROJECT_SOURCE_DIR}/docs/using.md)
-  doxygen_add_docs(docs ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/docs/using.md
-                   COMMENT "API reference in build/docs/html")
+  doxygen_add_docs(docs ${PROJECT_SOURCE_DIR}/include COMMENT "API reference in build/docs/html")
 endif()

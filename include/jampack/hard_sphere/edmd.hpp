@@ -16,7 +16,7 @@
 ///
 /// Measured on the fly (edmd_statistics): the reduced pressure from the collision virial,
 ///   beta P / rho = P V / (N k T) = 1 + sum_coll r_ij . dp_i / (2 integral K dt),
-/// with kT = 2<K>/(d N) (the kinetic temperature, averaged over the run), r_ij . dp_i = D_ij q
+/// with kT = 2 K_mean / (d N) (the kinetic temperature, averaged over the run), r_ij . dp_i = D_ij q
 /// >= 0 per collision (q the impulse); the collision rate per particle 2 N_coll / (N t) and the
 /// mean free time, its inverse.
 ///

@@ -5,7 +5,7 @@
 /// of the state, the stop tests in their order (non-finite objective, convergence, iteration
 /// cap, stall at round-off), progress, and the residual measures of the result. Adding a
 /// minimizer means writing its stepper and deriving from stepping_minimizer:
-///
+/// \code
 ///   class my_minimizer : public stepping_minimizer<my_minimizer> {
 ///    public:
 ///     static constexpr const char* name() noexcept { return "mine"; }
@@ -13,8 +13,8 @@
 ///     driver_limits limits() const noexcept;
 ///     template <Objective O> my_stepper<O> start(O& obj) const;  // after the first evaluation
 ///   };
-///
-/// where my_stepper<O>::step(obj, value) moves obj.state(), evaluates, stores the new objective
+/// \endcode
+/// where the stepper's step(obj, value) moves obj.state(), evaluates, stores the new objective
 /// in `value` and returns step_outcome::moved, or step_outcome::stalled when no step can lower
 /// the objective any more.
 
