@@ -161,10 +161,7 @@ class edmd {
   /// Re-read positions and diameters from the system (after MC moved or swapped them), keeping
   /// the velocities. Throws invalid_input on an overlap or a box too small for the cells.
   void load() {
-    const S ratio = m_sys.min_gap_ratio();
-    if (ratio < S(1 - hard_sphere_overlap_tolerance))
-      detail::throw_invalid("hard-sphere configuration has an overlap: min r_ij/D_ij = ", ratio);
-    m_sys.wrap();
+    m_sys.check_and_wrap();
     for (index_type i = 0; i < m_sys.size(); ++i) {
       auto& q = m_p_[static_cast<std::size_t>(i)];
       for (int k = 0; k < Dim; ++k) q.r[k] = m_sys.positions()(k, i);

@@ -63,10 +63,7 @@ class swap_mc {
 
   /// Re-read the system (after EDMD moved it). Throws invalid_input on an overlap.
   void load() {
-    const S ratio = m_sys.min_gap_ratio();
-    if (ratio < S(1 - hard_sphere_overlap_tolerance))
-      detail::throw_invalid("hard-sphere configuration has an overlap: min r_ij/D_ij = ", ratio);
-    m_sys.wrap();
+    m_sys.check_and_wrap();
     const auto& l = m_sys.box().lengths();
     const S dmax = m_sys.max_diameter();
     for (int k = 0; k < Dim; ++k) {

@@ -20,6 +20,10 @@
 
 namespace jampack {
 
+/// The overlap threshold of every hard-sphere protocol: r_ij / D_ij below 1 - 1e-12 is an error
+/// (a bug or a corrupted start), not round-off.
+inline constexpr double hard_sphere_overlap_tolerance = 1e-12;
+
 /// N hard spheres of diameters D_i in a periodic box (cube or square), r_ij taken under the
 /// minimum image. Valid (no overlap) when r_ij >= D_ij = (D_i + D_j) / 2 for every pair.
 template <int Dim, class Scalar = double>
@@ -89,6 +93,15 @@ class hard_sphere_system {
       }
   }
 
+  /// The hand-over check of every hard-sphere protocol (EDMD, swap MC): invalid_input if a pair
+  /// overlaps beyond hard_sphere_overlap_tolerance, then the positions wrapped into the box.
+  void check_and_wrap() {
+    const Scalar ratio = min_gap_ratio();
+    if (ratio < Scalar(1 - hard_sphere_overlap_tolerance))
+      detail::throw_invalid("hard-sphere configuration has an overlap: min r_ij/D_ij = ", ratio);
+    wrap();
+  }
+
   /// Smallest r_ij / D_ij over all pairs closer than the largest diameter (cell search, O(N));
   /// +inf when no pair is that close. Below 1 means an overlap.
   Scalar min_gap_ratio() const {
@@ -149,9 +162,6 @@ class hard_sphere_system {
   std::vector<Scalar> m_d;
 };
 
-/// The overlap threshold of every hard-sphere protocol: r_ij / D_ij below 1 - 1e-12 is an error
-/// (a bug or a corrupted start), not round-off.
-inline constexpr double hard_sphere_overlap_tolerance = 1e-12;
 
 /// Configuration record of a hard-sphere system (zero strain), readable by jampack-jam --input.
 template <int Dim, class S>
