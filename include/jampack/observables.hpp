@@ -2,6 +2,7 @@
 /// \file
 /// Observables: stress, pressure, shear stress, friction, packing fraction, contacts, Z, Z_NR.
 #include "observables/contacts.hpp"
+#include "observables/force_floor.hpp"
 #include "observables/packing_fraction.hpp"
 #include "observables/series.hpp"
 #include "observables/snapshot.hpp"

@@ -25,6 +25,7 @@
 #include "concepts.hpp"
 #include "convergence.hpp"
 #include "detail/progress.hpp"
+#include "progress.hpp"
 #include "result.hpp"
 
 namespace jampack {
@@ -62,9 +63,9 @@ typename O::scalar_type watched_residual(const O& obj) {
   else return max_component(obj.particle_forces());
 }
 
-/// The minimization loop around stepper `M::start(obj)`.
-template <class M, Objective O, class Conv>
-minimize_result<typename O::scalar_type> drive(const M& minimizer, O& obj, const Conv& conv) {
+/// The minimization loop around stepper `M::start(obj)`; `report` sees every iteration.
+template <class M, Objective O, class Conv, class Report = no_progress>
+minimize_result<typename O::scalar_type> drive(const M& minimizer, O& obj, const Conv& conv, Report&& report = {}) {
   using S = typename O::scalar_type;
   using std::isfinite;
   minimize_result<S> res;
@@ -80,6 +81,7 @@ minimize_result<typename O::scalar_type> drive(const M& minimizer, O& obj, const
   for (long it = 0;; ++it) {
     const S residual = watched_residual<M::watches>(obj);
     res.iterations = it;
+    report(minimize_progress<S>{M::name(), it, obj.evaluations(), res.value, residual});
     if (!isfinite(res.value) || !isfinite(residual)) { res.status = minimize_status::non_finite; break; }
     if (conv(obj)) { res.status = minimize_status::converged; break; }
     if (it >= limits.max_iterations) { res.status = minimize_status::iteration_limit; break; }
@@ -100,6 +102,11 @@ class stepping_minimizer {
   template <Objective O, ConvergencePolicy<O> Conv>
   [[nodiscard]] minimize_result<typename O::scalar_type> minimize(O& obj, const Conv& conv) const {
     return detail::drive(static_cast<const Derived&>(*this), obj, conv);
+  }
+  /// The same, reporting every iteration to `report` (minimize/progress.hpp).
+  template <Objective O, ConvergencePolicy<O> Conv, ProgressObserver<typename O::scalar_type> Report>
+  [[nodiscard]] minimize_result<typename O::scalar_type> minimize(O& obj, const Conv& conv, Report& report) const {
+    return detail::drive(static_cast<const Derived&>(*this), obj, conv, report);
   }
 };
 
