@@ -7,6 +7,7 @@
 
 #include "../core/error.hpp"
 #include "conjugate_gradient.hpp"
+#include "fallback.hpp"
 #include "fire.hpp"
 #include "fire2.hpp"
 
@@ -18,7 +19,8 @@ inline constexpr const char* minimizer_names = "fire, fire2 or cg";
 inline bool is_minimizer_name(const std::string& name) { return name == "fire" || name == "fire2" || name == "cg"; }
 
 /// Calls body(minimizer) with the minimizer named `name` at its default parameters except the
-/// iteration limit. Throws invalid_input naming an unknown name.
+/// iteration limit; "cg" is conjugate_gradient continued by FIRE where it stalls, which the
+/// results count as `fallbacks`. Throws invalid_input naming an unknown name.
 template <class Body>
 decltype(auto) with_minimizer_named(const std::string& name, long max_iterations, Body&& body) {
   if (!(max_iterations > 0)) detail::throw_invalid("iteration limit is ", max_iterations, "; it must be > 0");
@@ -34,10 +36,12 @@ decltype(auto) with_minimizer_named(const std::string& name, long max_iterations
     fire2 m(p);
     return body(m);
   }
-  if (name == "cg") {
+  if (name == "cg") {  // continued by FIRE where its line search stalls, and counted (fallback.hpp)
     cg_parameters p;
     p.max_iterations = max_iterations;
-    conjugate_gradient m(p);
+    fire_parameters f;
+    f.max_iterations = max_iterations;
+    auto m = with_fallback(conjugate_gradient(p), fire(f));
     return body(m);
   }
   detail::throw_invalid("minimizer is '", name, "'; choose ", minimizer_names);

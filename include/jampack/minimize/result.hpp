@@ -36,6 +36,7 @@ struct minimize_result {
   S rms_force = 0;             ///< sqrt(mean of squared components)
   double balanced_fraction = 0;  ///< fraction of particles with |f_i| <= the policy's threshold
   S pressure_error = 0;        ///< |P - P*| / P* for enthalpy objectives, else 0
+  long fallbacks = 0;          ///< runs continued by a fallback rule after a stall (minimize/fallback.hpp)
 
   bool converged() const noexcept { return status == minimize_status::converged; }
 };

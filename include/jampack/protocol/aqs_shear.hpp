@@ -52,6 +52,7 @@ struct aqs_result {
   minimize_status status = minimize_status::converged;  ///< first failure, or converged
   long steps = 0;
   long force_evaluations = 0;
+  long fallbacks = 0;  ///< steps whose minimization was continued by a fallback rule
   S max_force = 0;  ///< worst residual over all steps
   aqs_record<Dim, S> last;
   /// first strain where sigma_xg exceeded the threshold, and where Z_NR >= 2d (NaN if never)
@@ -77,6 +78,7 @@ void accumulate(aqs_result<Dim, S>& out, const aqs_record<Dim, S>& rec, double s
   using std::isnan;
   ++out.steps;
   out.force_evaluations += rec.relaxation.force_evaluations;
+  out.fallbacks += rec.relaxation.fallbacks;
   out.max_force = std::max(out.max_force, rec.relaxation.max_force);
   if (!rec.relaxation.converged() && out.status == minimize_status::converged) out.status = rec.relaxation.status;
   if (isnan(out.gamma_stress) && rec.observed.shear_stress > S(stress_threshold)) out.gamma_stress = rec.gamma;

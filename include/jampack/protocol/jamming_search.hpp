@@ -54,6 +54,7 @@ struct jamming_result {
   long minimizations = 0;
   long force_evaluations = 0;
   long failed_minimizations = 0;
+  long fallbacks = 0;  ///< minimizations continued by a fallback rule (minimize/fallback.hpp)
   /// The first minimization that did not converge: why, at which phi, with which max force.
   minimize_status first_failure = minimize_status::converged;
   S first_failure_phi = std::numeric_limits<S>::quiet_NaN();
@@ -78,6 +79,7 @@ void summarize(const jamming_result<S>& r, const std::string& prefix, Emit&& emi
   emit(prefix + "phi_J", double(r.phi_j));
   emit(prefix + "bracket", std::to_string(double(r.phi_unjammed)) + " " + std::to_string(double(r.phi_jammed)));
   emit(prefix + "minimizations", r.minimizations);
+  if (r.fallbacks) emit(prefix + "fallbacks", r.fallbacks);
   if (r.failed_minimizations) {
     emit(prefix + "failed_minimizations", r.failed_minimizations);
     emit(prefix + "first_failure", first_failure_text(r));
@@ -122,6 +124,7 @@ template <class Scene, class M, class Conv>
     auto rec = rapid_quench(scene, x, minimizer, conv, target);
     ++out.minimizations;
     out.force_evaluations += rec.relaxation.force_evaluations;
+    out.fallbacks += rec.relaxation.fallbacks;
     if (!rec.relaxation.converged() && out.failed_minimizations++ == 0) {
       out.first_failure = rec.relaxation.status;
       out.first_failure_phi = target;

@@ -91,6 +91,7 @@ struct annealing_result {
   S energy_per_particle = 0;  ///< after annealing, at phi
   bool unjammed = false;
   long force_evaluations = 0;
+  long fallbacks = 0;  ///< minimizations continued by a fallback rule, before the search
   jamming_result<S> jamming;  ///< the search for phi_j from the annealed packing
 };
 
@@ -106,8 +107,10 @@ template <class Scene, class M, class Conv>
   annealing_result<S> out;
   const S phi0 = packing_fraction(scene, x);
   if (!(S(p.phi) > phi0)) detail::throw_invalid("annealing density ", p.phi, " is not above the start ", phi0);
-  for (const auto& rec : isotropic_compression(scene, x, minimizer, conv, S(p.phi), p.compress_step))
+  for (const auto& rec : isotropic_compression(scene, x, minimizer, conv, S(p.phi), p.compress_step)) {
     out.force_evaluations += rec.relaxation.force_evaluations;
+    out.fallbacks += rec.relaxation.fallbacks;
+  }
   cyclic_parameters cp;
   cp.dgamma = p.dgamma;
   cp.amplitude = p.amplitude;
@@ -118,6 +121,7 @@ template <class Scene, class M, class Conv>
   out.cycles = cyc.cycles;
   out.absorbing_cycle = cyc.absorbing_cycle;
   out.force_evaluations += cyc.force_evaluations;
+  out.fallbacks += cyc.fallbacks;
   out.energy_per_particle = cyc.last.observed.energy_per_particle;
   out.unjammed = out.energy_per_particle < S(p.unjammed_energy);
   return out;
@@ -132,6 +136,7 @@ void summarize(const annealing_result<S>& r, const std::string& prefix, Emit&& e
   emit(prefix + "anneal_cycles", r.cycles);
   emit(prefix + "absorbing_cycle", r.absorbing_cycle);
   emit(prefix + "anneal_unjammed", r.unjammed);
+  if (r.fallbacks) emit(prefix + "anneal_fallbacks", r.fallbacks);
   summarize(r.jamming, prefix + "annealed_", emit);
 }
 
