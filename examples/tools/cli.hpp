@@ -14,6 +14,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace tools {
 
 namespace po = boost::program_options;
@@ -62,6 +64,19 @@ void require_name(const po::variables_map& vm, const std::string& key, Valid&& v
   if (!valid(name)) jampack::detail::throw_invalid("--", key, " is '", name, "'; choose ", choices);
 }
 inline bool in_unit_interval(double v) { return v > 0 && v < 1; }
+
+/// Bytes a relaxation holds per particle, measured (positions, forces, the minimizer's vectors,
+/// the Verlet list; docs/performance.md), with a margin.
+inline constexpr double bytes_per_particle = 1000;
+
+/// Refuses, before allocating, a particle count whose run would not fit in this machine's memory.
+inline void check_memory_for(long long n, const std::string& option = "--N") {
+  const double pages = double(sysconf(_SC_PHYS_PAGES)), page = double(sysconf(_SC_PAGE_SIZE));
+  const double need = double(n) * bytes_per_particle, have = pages * page;
+  if (pages > 0 && page > 0 && need > have)
+    jampack::detail::throw_invalid(option, " is ", n, ": that needs about ", need / 1e9, " GB (", bytes_per_particle,
+                                   " bytes a particle) and this machine has ", have / 1e9, " GB of memory");
+}
 
 /// One summary line `key: value`, full precision for scalars.
 template <class T>

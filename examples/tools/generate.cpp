@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
     tools::require_name(vm, "sizes", [](const std::string& s) { return s == "mono" || s == "bd" || s == "pd"; },
                         jampack::size_distribution_names);
     if (n < 2) jampack::detail::throw_invalid("--N is ", n, "; a packing needs N >= 2");
+    tools::check_memory_for(n);
     if (!(phi > 0 && phi < 1)) jampack::detail::throw_invalid("--phi is ", phi, "; it must lie in (0, 1)");
     const auto seed = vm["seed"].as<std::uint64_t>();
     const auto& out = vm["output"].as<std::string>();

@@ -83,8 +83,8 @@ template <int Dim, class S, class Pot>
 int jam(const tools::po::variables_map& vm) {
   const int samples = vm["samples"].as<int>(), threads = sample_threads(vm["threads"].as<int>(), samples);
   tools::progress_line clock;
-  auto done = [&](int k, const auto& r, int finished) {
-    std::fprintf(stderr, "[jampack-jam %.0fs] sample %d done (%d/%d): phi_J %.8f %s\n", clock.elapsed(), k, finished, samples,
+  auto done = [&, quiet = vm["quiet"].as<bool>()](int k, const auto& r, int finished) {
+    if (!quiet) std::fprintf(stderr, "[jampack-jam %.0fs] sample %d done (%d/%d): phi_J %.8f %s\n", clock.elapsed(), k, finished, samples,
                  double(r.value.search.phi_j), r.ok() ? r.value.status.c_str() : "error");
   };
   const auto results = run_samples(samples, threads, [&](int k) { return run_sample<Dim, S, Pot>(vm, k); }, done);

@@ -28,12 +28,13 @@ inline void add_start_options(po::options_description& desc, double default_phi 
 
 inline void add_minimizer_options(po::options_description& desc) {
   desc.add_options()
-      ("minimizer", po::value<std::string>()->default_value("cg"), "fire | fire2 | cg")
+      ("minimizer", po::value<std::string>()->default_value("fire"), "fire (recommended) | fire2 | cg (continued by FIRE where it stalls: fallbacks in the summary)")
       ("ftol", po::value<double>()->default_value(1e-14), "force tolerance")
       ("criterion", po::value<std::string>()->default_value("max-force"),
        "max-force (every component below ftol: the paper's CG) | balanced (more than 99.5% of "
        "particles with |f| <= ftol: the paper's FIRE)")
-      ("max-iterations", po::value<long>()->default_value(1000000), "iteration limit of one minimization");
+      ("max-iterations", po::value<long>()->default_value(1000000), "iteration limit of one minimization")
+      ("quiet", po::bool_switch(), "no progress lines on stderr");
 }
 
 /// The jamming search of the paper's SI (protocol/jamming_search.hpp).
@@ -74,6 +75,7 @@ inline jampack::annealing_parameters annealing_parameters_from(const po::variabl
 /// Checks the start and minimizer options before any work, with messages that name the option.
 inline void check_start_and_minimizer(const po::variables_map& vm) {
   require<int>(vm, "N", [](int n) { return n >= 2; }, "a packing needs N >= 2");
+  if (!vm.count("input")) check_memory_for(vm["N"].as<int>());
   require<double>(vm, "phi", in_unit_interval, "it must lie in (0, 1)");
   require<int>(vm, "dim", [](int d) { return d == 2 || d == 3; }, "choose 2 or 3");
   require_name(vm, "sizes", [](const std::string& s) { return s == "mono" || s == "bd" || s == "pd"; },
@@ -85,15 +87,31 @@ inline void check_start_and_minimizer(const po::variables_map& vm) {
   require<long>(vm, "max-iterations", [](long m) { return m > 0; }, "it must be > 0");
 }
 
+/// Refuses a strain path of more than 1e8 AQS steps (--gamma-max or the cycles over --dgamma):
+/// at a millisecond a step that is days of work, almost always a mistyped option.
+inline void check_step_count(const po::variables_map& vm) {
+  const double dgamma = vm["dgamma"].as<double>();
+  const double path = vm.count("cyclic-amplitude") ? 4 * vm["cyclic-amplitude"].as<double>() * double(vm["cycles"].as<long>())
+                                                   : vm["gamma-max"].as<double>();
+  if (path / dgamma > 1e8)
+    jampack::detail::throw_invalid("--dgamma ", dgamma, " takes ", path / dgamma, " steps over a strain of ", path,
+                                   "; more than 1e8 steps is refused (a larger --dgamma or a shorter path)");
+}
+
 inline jampack::runtime_convergence convergence_from(const po::variables_map& vm) {
   return jampack::convergence_named(vm["criterion"].as<std::string>(), vm["ftol"].as<double>());
 }
 
-/// Calls body(minimizer) with the minimizer named by --minimizer.
+/// Calls body(minimizer) with the minimizer named by --minimizer, which prints a progress line
+/// on stderr every 5 s of any minimization that runs longer (none with --quiet).
 template <class Body>
 int with_minimizer(const po::variables_map& vm, Body&& body) {
-  return jampack::with_minimizer_named(vm["minimizer"].as<std::string>(), vm["max-iterations"].as<long>(),
-                                       std::forward<Body>(body));
+  const double every = vm["quiet"].as<bool>() ? std::numeric_limits<double>::infinity() : 5.0;
+  jampack::progress_printer print(stderr, vm["ftol"].as<double>(), every, "minimize");
+  return jampack::with_minimizer_named(vm["minimizer"].as<std::string>(), vm["max-iterations"].as<long>(), [&](auto& m) {
+    auto reporting = jampack::with_progress(m, print);
+    return body(reporting);
+  });
 }
 
 /// The start configuration in scalar S: the file named by --input, or a random packing of
@@ -110,6 +128,24 @@ inline int start_dimension(const po::variables_map& vm) {
   return vm.count("input") ? jampack::configuration_dimension(vm["input"].as<std::string>()) : vm["dim"].as<int>();
 }
 
+/// Refuses a force tolerance below the round-off floor of the scene at x
+/// (observables/force_floor.hpp): the run could only end stalled. The message names the floor,
+/// what makes it, and the longer scalar that would reach the tolerance.
+template <class Scene, class X>
+void check_reachable_tolerance(double ftol, Scene& scene, const X& x) {
+  using S = typename Scene::scalar_type;
+  const auto f = jampack::force_floor(scene, x);
+  if (!(ftol < double(f.floor))) return;
+  const double ld_floor = double(f.floor) * double(std::numeric_limits<long double>::epsilon() / std::numeric_limits<S>::epsilon());
+  std::ostringstream why;  // six digits: the figures a user types back
+  why << "--ftol " << ftol << " is below the round-off floor " << double(f.floor) << " of this packing in "
+      << jampack::scalar_name<S>() << " (" << f.factor << " x contact stiffness " << double(f.stiffness) << " x ulp "
+      << double(f.box_ulp) << " of the box length " << double(scene.box().lengths().maxCoeff()) << "); choose --ftol >= "
+      << double(f.floor);
+  if (ld_floor < double(f.floor)) why << " or --precision long-double (floor " << ld_floor << ")";
+  jampack::detail::throw_invalid(why.str());
+}
+
 /// Calls body(scene, x) with the fastest scene for the record (two size classes where the
 /// diameters allow, scene/from_record.hpp), its positions, checked.
 template <int Dim, class S, class Pot, class Body>
@@ -117,6 +153,7 @@ int with_start_scene(const po::variables_map& vm, const jampack::configuration_r
   return jampack::with_record_scene<Dim, S, Pot>(record, S(vm["skin"].as<double>()), [&](auto scene) -> int {
     auto x = jampack::positions_of<Dim>(record);
     scene.check(x);
+    if (vm.count("ftol")) check_reachable_tolerance(vm["ftol"].as<double>(), scene, x);
     return body(scene, x);
   });
 }

@@ -28,7 +28,7 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
     const double amplitude = vm.count("cyclic-amplitude") ? vm["cyclic-amplitude"].as<double>() : 0.0;
     std::unique_ptr<atomic_file> csv;
     if (vm.count("csv")) write_csv_header<Dim>((csv = std::make_unique<atomic_file>(vm["csv"].as<std::string>()))->stream());
-    tools::progress_line progress;
+    tools::progress_line progress(vm["quiet"].as<bool>() ? INFINITY : 5);
     strain_series series;
     return tools::with_minimizer(vm, [&](auto& minimizer) {
       const auto first = relax(scene, x, minimizer, conv, ensemble);
@@ -78,6 +78,7 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
       }
       tools::summary("steps", out.steps);
       tools::summary("force_evals", out.force_evaluations);
+      if (out.fallbacks + first.relaxation.fallbacks) tools::summary("fallbacks", out.fallbacks + first.relaxation.fallbacks);
       tools::summary("max_force", out.max_force);
       tools::summary("wall_s", progress.elapsed());
       tools::summary("status", to_string(out.status));
@@ -114,6 +115,7 @@ int main(int argc, char** argv) {
     tools::require<double>(vm, "gamma-max", [](double g) { return g >= 0; }, "it must be >= 0");
     tools::require<double>(vm, "cyclic-amplitude", [](double a) { return a > 0; }, "it must be > 0");
     tools::require<long>(vm, "cycles", [](long c) { return c >= 0; }, "it must be >= 0");
+    tools::check_step_count(vm);
     tools::check_start_and_minimizer(vm);
     tools::require_name(vm, "ensemble", [](const std::string& e) { return e == "volume" || e == "pressure"; }, "volume or pressure");
     const bool at_pressure = vm["ensemble"].as<std::string>() == "pressure";

@@ -6,6 +6,10 @@ M="$BIN/jampack-measure"
 expect_fail "unrecognised option '--bogus'|unrecognized option '--bogus'" out.data "$G" --bogus 1 --output out.data
 expect_fail "--N is 1" out.data "$G" --N 1 --output out.data
 expect_fail "--phi is 1.5" out.data "$G" --phi 1.5 --output out.data
+expect_fail "--N is 2000000000: that needs about 2000 GB" out.data "$G" --N 2000000000 --output out.data
+expect_fail "--N is 2000000000: that needs about 2000 GB" - "$BIN/jampack-shear" --N 2000000000
+expect_fail "--dgamma 1e-10 takes 3000000000 steps" - "$BIN/jampack-shear" --N 100 --dgamma 1e-10
+expect_fail "--ftol 1e-16 is below the round-off floor 1.77636e-15 of this packing in double .*--precision long-double" out.data "$BIN/jampack-shear" --N 100 --ftol 1e-16 --output out.data
 expect_fail "--phi is 0" out.data "$G" --phi 0 --output out.data
 expect_fail "--phi is -0.2" out.data "$G" --phi -0.2 --output out.data
 expect_fail "--dim is 4" out.data "$G" --dim 4 --output out.data
