@@ -25,7 +25,7 @@ template <class S>
 struct minimize_progress {
   const char* minimizer;  ///< the minimizer's name()
   long iteration;         ///< iterations so far (0: the starting state, evaluated)
-  long evaluations;       ///< objective evaluations so far
+  long evaluations;       ///< the objective's evaluations so far (since it was made, which may be before this run)
   S value;                ///< the objective now
   S residual;             ///< the residual the driver watches (max force component)
 };
@@ -66,7 +66,7 @@ progress_reporting<M, P> with_progress(M m, P& observer) {
 }
 
 /// A progress observer that prints one line to `out` once a minimization has run for `every_s`
-/// seconds, then every `every_s` seconds: iteration, evaluations, residual, value, the rate, and
+/// seconds, then every `every_s` seconds: iteration, evaluations of this run, residual, value, the rate, and
 /// the iterations left to reach `target` at the residual's recent rate of decay (when it decays).
 /// Short minimizations (the AQS steps of a small system) print nothing.
 class progress_printer {
@@ -80,12 +80,13 @@ class progress_printer {
       m_start = m_last = clock::now();
       m_last_iteration = 0;
       m_last_log = std::log10(double(p.residual));
+      m_first_evaluation = p.evaluations;
       return;
     }
     if ((p.iteration & 15) != 0) return;  // the clock is read every 16 iterations
     const auto now = clock::now();
     if (seconds(now - m_start) < m_every || seconds(now - m_last) < m_every) return;
-    print(p.minimizer, p.iteration, p.evaluations, double(p.residual), double(p.value), now);
+    print(p.minimizer, p.iteration, p.evaluations - m_first_evaluation + 1, double(p.residual), double(p.value), now);
   }
 
  private:
@@ -109,7 +110,7 @@ class progress_printer {
   double m_target, m_every;
   const char* m_label;
   clock::time_point m_start{}, m_last{};
-  long m_last_iteration = 0;
+  long m_last_iteration = 0, m_first_evaluation = 0;
   double m_last_log = 0;
 };
 
