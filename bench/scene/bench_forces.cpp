@@ -58,17 +58,15 @@ void set_counters(benchmark::State& state, const Scene& sc, double ns, index_typ
     state.counters["slots_per_particle"] = static_cast<double>(sc.neighbors().packed().slot_count()) / n;
 }
 
-/// energy + forces + virial; `Generic` forces the generic loop (scene::compute_generic).
-template <class S, class Nb, packing_kind Kind, bool Generic = false>
-void BM_evaluate(benchmark::State& state) {
-  const auto n = static_cast<index_type>(state.range(0));
-  const double skin = state.range(1) / 1000.0;
-  auto p = make_packing<S>(Kind, n);
-  scene sc(harmonic<S>{}, p.sizes, p.box, make_neighbors<S, Nb>(skin));
-  positions_t<3, S> f(3, n);
+/// Times energy + forces + virial of scene sc at x and sets the counters; `Generic` forces the
+/// generic loop (scene::compute_generic).
+template <bool Generic, class Scene, class X>
+void time_evaluations(benchmark::State& state, Scene& sc, const X& x) {
+  const auto n = static_cast<index_type>(x.cols());
+  X f(3, n);
   auto once = [&] {
-    if constexpr (Generic) return sc.template compute_generic<want_all>(p.x, &f);
-    else return sc.evaluate(p.x, f);
+    if constexpr (Generic) return sc.template compute_generic<want_all>(x, &f);
+    else return sc.evaluate(x, f);
   };
   auto e = once();
   const cpu_timer t;
@@ -78,7 +76,33 @@ void BM_evaluate(benchmark::State& state) {
     benchmark::DoNotOptimize(f.data());
   }
   set_counters(state, sc, t.ns(), n, e.contacts);
-  state.SetLabel(Generic ? "generic" : decltype(sc)::kernel_name());
+  state.SetLabel(Generic ? "generic" : Scene::kernel_name());
+}
+
+/// BD harmonic: energy + forces + virial; `Generic` forces the generic loop.
+template <class S, class Nb, packing_kind Kind, bool Generic = false>
+void BM_evaluate(benchmark::State& state) {
+  const auto n = static_cast<index_type>(state.range(0));
+  const double skin = state.range(1) / 1000.0;
+  auto p = make_packing<S>(Kind, n);
+  scene sc(harmonic<S>{}, p.sizes, p.box, make_neighbors<S, Nb>(skin));
+  time_evaluations<Generic>(state, sc, p.x);
+}
+
+/// Size models and potentials side by side at N = 2000, skin 0.1, on relaxed packings: the BD
+/// packing (harmonic, Hertzian, power law: the same pairs, other formulas) and the PD one
+/// (relaxed harmonic PD: per-particle diameters).
+/// `Pot` names the potential by a type with a static make().
+enum class sizes_model { bd, pd };
+template <sizes_model Sizes, class Pot, bool Generic = false>
+void BM_model(benchmark::State& state) {
+  const index_type n = 2000;
+  auto run = [&](auto p) {
+    scene sc(Pot::make(), p.sizes, p.box, verlet_list<3>(0.1));
+    time_evaluations<Generic>(state, sc, p.x);
+  };
+  if constexpr (Sizes == sizes_model::bd) run(jb::relaxed_bd<double>(n));
+  else run(jb::relaxed_pd(n));
 }
 
 /// A Verlet rebuild: the cell grid, the half list, and (for the packed kernel) its layout and
@@ -157,6 +181,27 @@ BENCHMARK_TEMPLATE(BM_evaluate, double, all_pairs, relaxed_packing)->Name("relax
 // skin: list length against rebuild frequency
 BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing)->Name("relaxed/verlet/double/skin")->Args({2000, 0})->Args({2000, 25})->Args({2000, 50})->Args({2000, 200})->Args({2000, 300})->ComputeStatistics("min", fastest);
 BENCHMARK_TEMPLATE(BM_verlet_rebuild, relaxed_packing)->Name("relaxed/verlet_rebuild")->Args({2000, 0})->Args({2000, 50})->Args({2000, skin_default})->Args({2000, 200})->Args({1000000, skin_default})->ComputeStatistics("min", fastest);
+// size models and potentials against harmonic BD, N = 2000 (packed kernel, then generic loop)
+struct harmonic_pot {
+  static harmonic<> make() { return {}; }
+};
+struct hertzian_pot {
+  static hertzian<> make() { return {}; }
+};
+struct power_law_pot {  // a run-time exponent: one pow per pair
+  static power_law<> make() { return {1.0, 2.7}; }
+};
+#define JAMPACK_BENCH_MODEL(sizes, pot)                                                                       \
+  BENCHMARK_TEMPLATE(BM_model, sizes_model::sizes, pot##_pot)->Name("model/" #sizes "/" #pot)->ComputeStatistics("min", fastest); \
+  BENCHMARK_TEMPLATE(BM_model, sizes_model::sizes, pot##_pot, true)                                          \
+      ->Name("model/" #sizes "/" #pot "/generic")                                                             \
+      ->ComputeStatistics("min", fastest)
+JAMPACK_BENCH_MODEL(bd, harmonic);
+JAMPACK_BENCH_MODEL(pd, harmonic);
+JAMPACK_BENCH_MODEL(bd, hertzian);
+JAMPACK_BENCH_MODEL(pd, hertzian);
+JAMPACK_BENCH_MODEL(bd, power_law);
+JAMPACK_BENCH_MODEL(pd, power_law);
 BENCHMARK(BM_fire_steps)->Name("fire_steps/skin")->Arg(0)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(300)->Iterations(3)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
 
 }  // namespace

@@ -9,6 +9,8 @@
 //            tiled k x k x k times: the images of a force-balanced periodic packing are
 //            force-balanced, so the tiled packing is relaxed too (with a period L0 that the
 //            timing cannot see).
+//   relaxed_pd: the paper's PD model (dispersity/polydisperse.hpp) at the same phi, N = 2000,
+//            relaxed by FIRE the same way (per-particle diameters: the packed kernel's other layout).
 
 #include <jampack/jampack.hpp>
 
@@ -25,12 +27,23 @@ using namespace jampack;
 template <class S>
 using box3 = lees_edwards_box<3, S>;
 
-template <class S>
+template <class S, class Sizes = bidisperse<S>>
 struct packing {
   box3<S> box;
-  bidisperse<S> sizes;
+  Sizes sizes;
   positions_t<3, S> x;
 };
+
+/// p relaxed in place by FIRE to max |f| < 1e-10 (harmonic, skin 0.1); says so where it is not.
+template <class Sizes>
+void relax(packing<double, Sizes>& p) {
+  scene sc(harmonic<>{}, p.sizes, p.box, verlet_list<3>(0.1));
+  energy_objective obj(sc, p.x);
+  const auto res = fire{}.minimize(obj, max_force_below{1e-10});
+  if (!res.converged())
+    std::fprintf(stderr, "bench: FIRE relaxation of %ld %s particles ended %s at max |f| %.3g\n",
+                 static_cast<long>(p.x.cols()), Sizes::name(), to_string(res.status), static_cast<double>(res.max_force));
+}
 
 template <class S>
 packing<S> random_bd(index_type n, std::uint64_t seed = 1) {
@@ -44,13 +57,16 @@ inline const packing<double>& relaxed_cell(index_type n0) {
   auto it = cache.find(n0);
   if (it != cache.end()) return it->second;
   packing<double> p = random_bd<double>(n0, 1);
-  scene sc(harmonic<>{}, p.sizes, p.box, verlet_list<3>(0.1));
-  energy_objective obj(sc, p.x);
-  const auto res = fire{}.minimize(obj, max_force_below{1e-10});
-  if (!res.converged())
-    std::fprintf(stderr, "bench: FIRE relaxation of %d particles ended %s at max |f| %.3g\n", n0, to_string(res.status),
-                 static_cast<double>(res.max_force));
+  relax(p);
   return cache.emplace(n0, std::move(p)).first->second;
+}
+
+/// The paper's PD model at phi = 0.66, n particles, relaxed (made anew per call).
+inline packing<double, polydisperse<double>> relaxed_pd(index_type n, std::uint64_t seed = 1) {
+  auto r = random_packing<box3<double>>(paper_polydisperse<double>(n, seed), n, 0.66, seed);
+  packing<double, polydisperse<double>> p{r.box, r.sizes, r.x};
+  relax(p);
+  return p;
 }
 
 /// A relaxed packing of n = n0 k^3 particles, n0 = 2000 if n = 2000, else 1000.

@@ -119,15 +119,15 @@ class scene {
     });
   }
 
-  /// Whether `compute` runs the packed kernel (double, a batched contact potential, at most two size
-  /// classes, a packable neighbor list, and SIMD lanes at compile time: AVX2 + FMA or AVX-512)
+  /// Whether `compute` runs the packed kernel (double, a batched contact potential, a packable
+  /// neighbor list, and SIMD lanes at compile time: AVX2 + FMA or AVX-512; sizes in at most two
+  /// classes, or per-particle diameters, which the kernel reads along with the positions)
   /// rather than the generic loop over `for_each_interacting_pair`. Without SIMD the one-lane
   /// packed kernel computes the generic loop's very bits but about 15% slower (it copies the
   /// positions and evaluates every listed pair), so it only runs where JAMPACK_PACKED_SCALAR is
   /// defined: to exercise the packed layout in a build without SIMD (docs/performance.md).
   static constexpr bool packed_kernel =
       std::is_same_v<scalar_type, double> && BatchedPairPotential<Potential> && !PairPotentialWithContact<Potential> &&
-      ClassedDispersity<Sizes> &&
       PackedNeighborPolicy<Neighbors, Box> && (detail::native_lanes::width > 1 || detail::packed_scalar_enabled);
   /// The lanes the packed kernel runs on: avx512, avx2 or scalar (core/simd.hpp).
   static constexpr const char* kernel_name() noexcept {
@@ -214,32 +214,54 @@ class scene {
     constexpr bool f_on = (What & want_forces) != 0;
     constexpr bool w_on = (What & want_virial) != 0;
     check_box();
-    if (!m_neighbors.template prepare_packed<L::width, ghosts>(
-            x, m_box, range(), [this](index_type i) { return static_cast<std::uint64_t>(m_sizes.size_class(i)); }))
-      return false;
-    const auto& pk = m_neighbors.packed();
-    // tables of the pair classes c_i K + c_j: squared cutoff and 1/D (1/D computed once here,
-    // the same double the generic loop divides out per pair); unused entries never match
-    constexpr int k = Sizes::class_count;
-    double rc2[8], inv_d[8];
-    for (int c = 0; c < 8; ++c) {
-      rc2[c] = -1;
-      inv_d[c] = 0;
+    auto size_class = [this](index_type i) -> std::uint64_t {
+      if constexpr (ClassedDispersity<Sizes>) return static_cast<std::uint64_t>(m_sizes.size_class(i));
+      else return 0;
+    };
+    bool packed;
+    if constexpr (ClassedDispersity<Sizes>) {
+      packed = m_neighbors.template prepare_packed<L::width, ghosts>(x, m_box, range(), size_class);
+    } else {
+      // the per-particle kernel takes r_c = D_ij: a potential with another range runs the generic loop
+      if (m_potential.cutoff(m_sizes.max_diameter()) != m_sizes.max_diameter() ||
+          m_potential.cutoff(m_sizes.min_diameter()) != m_sizes.min_diameter())
+        return false;
+      packed = m_neighbors.template prepare_packed<L::width, ghosts>(
+          x, m_box, range(), size_class, [this](index_type i) { return double(m_sizes.diameter(i)); });
     }
-    for (int a = 0; a < k; ++a)
-      for (int b = 0; b < k; ++b) {
-        const double d = m_sizes.class_pair_diameter(a, b), rc = m_potential.cutoff(d);
-        rc2[a * k + b] = rc * rc;
-        inv_d[a * k + b] = 1.0 / d;
-      }
+    if (!packed) return false;
     if constexpr (f_on) forces->setZero(dim, x.cols());
-    const detail::packed_totals t = detail::packed_pass<What, L, dim, ghosts>(
-        pk, m_potential, m_box, rc2, inv_d, static_cast<std::uint64_t>(k), f_on ? forces->data() : nullptr);
+    const detail::packed_totals t = detail::packed_pass<What, L, dim, ghosts>(m_neighbors.packed(), m_potential, m_box,
+                                                                             packed_sizes<L>(), f_on ? forces->data() : nullptr);
     out = evaluation_type{};
     out.energy = t.sums[0];
     out.contacts = t.contacts;
     if constexpr (w_on) detail::unpack_virial<dim>(t.sums, out.virial);
     return true;
+  }
+
+  /// The pair sizes of the packed kernel: tables of the pair classes c_i K + c_j (squared cutoff
+  /// and 1/D, computed once here: the same doubles the generic loop divides out per pair; unused
+  /// entries never match), or the list's row diameters where the sizes have no classes.
+  template <class L>
+  auto packed_sizes() const {
+    if constexpr (ClassedDispersity<Sizes>) {
+      constexpr int k = Sizes::class_count;
+      double rc2[8], inv_d[8];
+      for (int c = 0; c < 8; ++c) {
+        rc2[c] = -1;
+        inv_d[c] = 0;
+      }
+      for (int a = 0; a < k; ++a)
+        for (int b = 0; b < k; ++b) {
+          const double d = m_sizes.class_pair_diameter(a, b), rc = m_potential.cutoff(d);
+          rc2[a * k + b] = rc * rc;
+          inv_d[a * k + b] = 1.0 / d;
+        }
+      return detail::class_pair_sizes<L>(rc2, inv_d, static_cast<std::uint64_t>(k));
+    } else {
+      return detail::particle_pair_sizes<L>{m_neighbors.packed().diameter_rows()};
+    }
   }
 
   // Box first: it carries the strictest alignment, so empty policies add no padding.

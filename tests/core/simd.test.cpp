@@ -5,6 +5,8 @@
 // On the build's native lanes (one lane here; AVX2 or AVX-512 where CMake builds this file again
 // with JAMPACK_NATIVE), W terms a tick, the sum over lanes of cancelling terms whose exact sum is
 // known in integers is within blocked_sum's bound, 2 eps |sum| + Block eps sum|terms|.
+// The lanes' pow (core/simd_math.hpp, the power-law potential's delta^(alpha - 1)) against long
+// double powl over overlaps from 1e-14 to 1 (std::pow where the native lanes are one).
 
 #include <doctest/doctest.h>
 
@@ -126,4 +128,39 @@ TEST_CASE("lane_sums on the native lanes is within blocked_sum's bound of the ex
     CAPTURE(seed);
     CHECK(std::fabs(out[0] - exact) <= 2 * eps * std::fabs(exact) + 32 * eps * abs_sum);
   }
+}
+
+TEST_CASE("pow on the native lanes is within (4 + 2 |y ln x|) ulp of long double powl, and exactly 0 at x <= 0") {
+  // the power-law potential's delta^(alpha - 1): x log-uniform over (1e-14, 1], and a few
+  // arguments from elsewhere (x > 1, x = 1); y the exponents alpha - 1 of soft spheres
+  using L = detail::native_lanes;
+  constexpr int W = L::width;
+  const std::string lanes_name = L::name();
+  CAPTURE(lanes_name);
+  using std::pow;  // one lane: vec is double
+  const double eps = std::numeric_limits<double>::epsilon();
+  rng r(17);
+  double worst = 0;  // in units of the allowed error
+  for (double y : {0.25, 0.5, 0.75, 1.0, 1.5, 1.7, 2.3, 4.0}) {
+    for (int round = 0; round < 4000 / W; ++round) {
+      alignas(64) double x[W], p[W];
+      for (int l = 0; l < W; ++l) x[l] = std::exp(-14 * std::log(10.0) * r.uniform());
+      if (round == 0) {
+        x[0] = 1.0;
+        if (W > 1) x[W - 1] = 3.7;
+      }
+      L::store(pow(L::load(x), typename L::vec(y)), p);
+      for (int l = 0; l < W; ++l) {
+        const long double exact = std::pow(static_cast<long double>(x[l]), static_cast<long double>(y));
+        const double allowed = (4 + 2 * std::fabs(y * std::log(x[l]))) * eps * static_cast<double>(exact);
+        worst = std::max(worst, static_cast<double>(std::fabs(p[l] - exact)) / allowed);
+      }
+    }
+  }
+  CAPTURE(worst);
+  CHECK(worst <= 1.0);
+  alignas(64) double x[W], p[W];
+  for (int l = 0; l < W; ++l) x[l] = W > 1 && l % 2 ? -1e-17 : 0.0;  // std::pow (one lane) gives NaN below 0
+  L::store(pow(L::load(x), typename L::vec(1.5)), p);
+  for (int l = 0; l < W; ++l) CHECK(p[l] == 0.0);
 }

@@ -1,6 +1,8 @@
 // The force on every particle is minus the gradient of the energy: central differences of U in
 // every coordinate, for each potential x dimension x dispersity x boundary, at strains 0, 0.3,
-// 0.49, 0.51 (either side of the tilt flip at 1/2) and 7.3, in double and long double.
+// 0.49, 0.51 (either side of the tilt flip at 1/2) and 7.3, in double and long double. Built
+// again with -march=native, where the double cases of harmonic, Hertzian and the power law
+// (alpha 2 and 2.7), two classes or per-particle diameters, run the packed SIMD kernel.
 
 #include <doctest/doctest.h>
 
@@ -15,6 +17,7 @@ using namespace jt;
       scene_case<D, S, hertzian, sizes_kind::bd, lees_edwards_box>,                                     \
       scene_case<D, S, hertzian, sizes_kind::pd, lees_edwards_box>,                                     \
       scene_case<D, S, power_law, sizes_kind::bd, lees_edwards_box>,                                    \
+      scene_case<D, S, power_law_2_7, sizes_kind::pd, lees_edwards_box>,                                \
       scene_case<D, S, harmonic, sizes_kind::bd, periodic_box>,                                         \
       scene_case<D, S, hertzian, sizes_kind::mono, periodic_box>
 

@@ -1,8 +1,9 @@
 // with_record_scene picks the scene of a record by its diameters and the build:
 // - a BD (or mono) record gets two_class_record_scene wherever its packed kernel runs (double,
 //   harmonic; this file turns the one-lane packed layout on, as packed_kernel.test.cpp does, so
-//   the portable build takes that branch too), a PD record record_scene, and so does a BD record
-//   in long double (no packed kernel there); the body sees the scene type (std::is_same);
+//   the portable build takes that branch too), a PD record record_scene, which runs the packed
+//   kernel too (per-particle diameters), and so does a BD record in long double (no packed
+//   kernel there); the body sees the scene type (std::is_same);
 // - on a BD record, overlapping and sheared, in 2D and 3D, the scene it picks gives the energy,
 //   forces and contacts that record_scene built by hand gives, to rounding;
 // - the skin and the potential passed in reach the scene.
@@ -65,6 +66,7 @@ void check_same_physics(std::uint64_t seed, double strain) {
 TEST_CASE("with_record_scene picks two classes for a BD or mono record and per-particle sizes for PD") {
   static_assert(two_class_record_scene<3, double, harmonic<double>>::packed_kernel);
   static_assert(!two_class_record_scene<3, long double, harmonic<long double>>::packed_kernel);
+  static_assert(record_scene<3, double, harmonic<double>>::packed_kernel && record_scene<2, double, hertzian<double>>::packed_kernel);
   CHECK(pick<3, double>(random_record<double>(3, "bd", 32, 0.5, 1)) == picked::two_class);
   CHECK(pick<2, double>(random_record<double>(2, "bd", 32, 0.5, 1)) == picked::two_class);
   CHECK(pick<3, double>(random_record<double>(3, "mono", 32, 0.5, 1)) == picked::two_class);

@@ -22,6 +22,13 @@ auto make_sizes(index_type n, std::uint64_t seed) {
   else return paper_polydisperse<S>(n, seed);
 }
 
+/// The power law at a run-time exponent that is neither harmonic's nor Hertz's (alpha = 2.7),
+/// as a default-constructible potential for scene_case.
+template <class S>
+struct power_law_2_7 : power_law<S> {
+  power_law_2_7() : power_law<S>{S(1), S(2.7)} {}
+};
+
 /// A test case: dimension, scalar, potential, dispersity and boundary, as one type.
 template <int Dim, class S, template <class> class Pot, sizes_kind K, template <int, class> class Box>
 struct scene_case {

@@ -8,7 +8,9 @@
 ///   - `lanes_scalar` (1 lane, plain double) everywhere, and whenever `JAMPACK_NO_SIMD` is defined.
 ///
 /// `native_lanes` names the widest one available. A lane type `vec` carries the arithmetic the
-/// potentials' batched formulas use (+ - * with lanes or scalars, `sqrt`), so a potential writes
+/// potentials' batched formulas use (+ - * / with lanes or scalars, `sqrt`, `max`, and `pow`
+/// from core/simd_math.hpp, which the backends' exponent split, rounding and 2^n scaling serve),
+/// so a potential writes
 /// its formula once as a template (potential/harmonic.hpp) and the kernel runs it on any backend.
 /// The backends add what the kernel needs around it: a mask type, a full-precision reciprocal
 /// square root, table look-ups by small integer tags, and the memory operations on the padded
@@ -24,6 +26,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+
+#include "simd_math.hpp"
 
 #if !defined(JAMPACK_NO_SIMD) && (defined(__AVX2__) || defined(__AVX512F__))
 #include <immintrin.h>
@@ -57,6 +61,9 @@ struct lanes_scalar {
   static tag add_tags(tag a, tag b) noexcept { return a + b; }
 
   static vec zero() noexcept { return 0.0; }
+  static vec load(const double* p) noexcept { return p[0]; }
+  /// Entry slot[l] / 4 of a table with one double per row (slots are row offsets in doubles).
+  static vec gather_rows(const double* t, const std::int32_t* slot) noexcept { return t[slot[0] >> 2]; }
   static vec fma(vec a, vec b, vec c) noexcept { return a * b + c; }
   static vec rsqrt(vec x) noexcept { return rsqrt_exact(x); }
   static mask less(vec a, vec b) noexcept { return a < b; }
@@ -129,8 +136,11 @@ struct lanes_avx2 {
   friend vec operator+(vec a, vec b) noexcept { return _mm256_add_pd(a.v, b.v); }
   friend vec operator-(vec a, vec b) noexcept { return _mm256_sub_pd(a.v, b.v); }
   friend vec operator*(vec a, vec b) noexcept { return _mm256_mul_pd(a.v, b.v); }
+  friend vec operator/(vec a, vec b) noexcept { return _mm256_div_pd(a.v, b.v); }
   friend vec operator-(vec a) noexcept { return _mm256_xor_pd(a.v, _mm256_set1_pd(-0.0)); }
   friend vec sqrt(vec a) noexcept { return _mm256_sqrt_pd(a.v); }
+  /// Lane-wise max; a NaN in `a` gives b.
+  friend vec max(vec a, vec b) noexcept { return _mm256_max_pd(a.v, b.v); }
 
   /// Only the first four entries are used: tags index 0..3.
   static table make_table(const double (&t)[8]) noexcept { return {_mm256_castpd_ps(_mm256_loadu_pd(t))}; }
@@ -148,6 +158,27 @@ struct lanes_avx2 {
   static tag add_tags(tag a, tag b) noexcept { return _mm256_add_epi64(a, b); }
 
   static vec zero() noexcept { return _mm256_setzero_pd(); }
+  static vec load(const double* p) noexcept { return _mm256_load_pd(p); }
+  friend vec pow(vec x, vec y) noexcept { return lane_pow<lanes_avx2>(x, y); }
+  /// m in [1, 2) and e with x = m 2^e, from the bits (normal positive x; finite garbage else).
+  static vec split_exponent(vec x, vec& e) noexcept {
+    const __m256i bits = _mm256_castpd_si256(x.v);
+    const __m256d two52 = _mm256_set1_pd(0x1p52);  // e as a double: 2^52 + field, minus 2^52 + 1023
+    e = _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64(bits, 52), _mm256_castpd_si256(two52))),
+                      _mm256_set1_pd(0x1p52 + 1023));
+    const __m256i mant = _mm256_and_si256(bits, _mm256_set1_epi64x(0x000FFFFFFFFFFFFF));
+    return _mm256_castsi256_pd(_mm256_or_si256(mant, _mm256_set1_epi64x(0x3FF0000000000000)));
+  }
+  static vec round(vec a) noexcept { return _mm256_round_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC); }
+  /// p 2^n for integer-valued n, by adding n to the exponent field (p 2^n must stay normal).
+  static vec scale2(vec p, vec n) noexcept {
+    const __m256i k = _mm256_castpd_si256(_mm256_add_pd(n.v, _mm256_set1_pd(0x1.8p52)));  // n in the low bits
+    return _mm256_castsi256_pd(_mm256_add_epi64(_mm256_castpd_si256(p.v), _mm256_slli_epi64(k, 52)));
+  }
+  static vec clamp(vec a, vec lo, vec hi) noexcept { return _mm256_min_pd(_mm256_max_pd(a.v, lo.v), hi.v); }
+  static vec gather_rows(const double* t, const std::int32_t* slot) noexcept {
+    return _mm256_i32gather_pd(t, _mm_loadu_si128(reinterpret_cast<const __m128i*>(slot)), 2);  // 4 row * 2 = 8 bytes a row
+  }
   static vec fma(vec a, vec b, vec c) noexcept { return _mm256_fmadd_pd(a.v, b.v, c.v); }
   /// 1/sqrt(x) to full precision: the 12-bit single-precision estimate, two Newton steps
   /// y <- y (3 - x y^2) / 2 (about 46 bits), and a last step written on the residual
@@ -261,10 +292,13 @@ struct lanes_avx512 {
   friend vec operator+(vec a, vec b) noexcept { return _mm512_add_pd(a.v, b.v); }
   friend vec operator-(vec a, vec b) noexcept { return _mm512_sub_pd(a.v, b.v); }
   friend vec operator*(vec a, vec b) noexcept { return _mm512_mul_pd(a.v, b.v); }
+  friend vec operator/(vec a, vec b) noexcept { return _mm512_div_pd(a.v, b.v); }
   friend vec operator-(vec a) noexcept {
     return _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(a.v), _mm512_set1_epi64(INT64_MIN)));
   }
   friend vec sqrt(vec a) noexcept { return _mm512_sqrt_pd(a.v); }
+  /// Lane-wise max; a NaN in `a` gives b.
+  friend vec max(vec a, vec b) noexcept { return _mm512_max_pd(a.v, b.v); }
 
   static table make_table(const double (&t)[8]) noexcept { return {_mm512_loadu_pd(t)}; }
   static vec lookup(const table& t, tag k) noexcept { return _mm512_permutexvar_pd(k, t.v); }
@@ -274,6 +308,20 @@ struct lanes_avx512 {
   static tag add_tags(tag a, tag b) noexcept { return _mm512_add_epi64(a, b); }
 
   static vec zero() noexcept { return _mm512_setzero_pd(); }
+  static vec load(const double* p) noexcept { return _mm512_load_pd(p); }
+  friend vec pow(vec x, vec y) noexcept { return lane_pow<lanes_avx512>(x, y); }
+  /// m in [1, 2) and e with x = m 2^e (vgetmantpd, vgetexppd: subnormals too).
+  static vec split_exponent(vec x, vec& e) noexcept {
+    e = _mm512_getexp_pd(x.v);
+    return _mm512_getmant_pd(x.v, _MM_MANT_NORM_1_2, _MM_MANT_SIGN_zero);
+  }
+  static vec round(vec a) noexcept { return _mm512_roundscale_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC); }
+  /// p 2^n for integer-valued n (vscalefpd).
+  static vec scale2(vec p, vec n) noexcept { return _mm512_scalef_pd(p.v, n.v); }
+  static vec clamp(vec a, vec lo, vec hi) noexcept { return _mm512_min_pd(_mm512_max_pd(a.v, lo.v), hi.v); }
+  static vec gather_rows(const double* t, const std::int32_t* slot) noexcept {
+    return _mm512_i32gather_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(slot)), t, 2);  // 4 row * 2 = 8 bytes a row
+  }
   static vec fma(vec a, vec b, vec c) noexcept { return _mm512_fmadd_pd(a.v, b.v, c.v); }
   /// 1/sqrt(x) to full precision: the 14-bit estimate vrsqrt14pd, one Newton step
   /// y <- y (3 - x y^2) / 2 (about 28 bits), and a last step on the residual e = 1 - (x y) y,

@@ -57,7 +57,8 @@ class verlet_list {
 
   /// `prepare`, then the packed form of the list for a kernel of `Width` lanes (with ghost images
   /// unless `Ghosts` is false), its position rows loaded from x with `tag(i)` the size class of
-  /// particle i. False when the list cannot be packed (more than 255 distinct lattice images,
+  /// particle i and, where `diameter` is given (sizes without classes), `diameter(i)` its
+  /// diameter in a table by row (`packed().diameter_rows()`). False when the list cannot be packed (more than 255 distinct lattice images,
   /// from positions spread over many periods): the caller then loops over `for_each_pair`.
   /// Double precision only.
   ///
@@ -67,8 +68,9 @@ class verlet_list {
   /// the sum of these steps bounds the displacement since the build (triangle inequality). Only
   /// when that bound exceeds the room left does the exact test run against the build positions,
   /// and its value restarts the bound. The rebuild decisions are exactly those of `prepare`.
-  template <int Width, bool Ghosts, class Box, class Range, class Tag>
-  bool prepare_packed(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range, Tag&& tag) {
+  template <int Width, bool Ghosts, class Box, class Range, class Tag, class Diameter = detail::no_diameters>
+  bool prepare_packed(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range, Tag&& tag,
+                      Diameter&& diameter = {}) {
     static_assert(std::is_same_v<Scalar, double>, "the packed list holds doubles");
     using std::sqrt;
     using measure = typename detail::packed_pairs<Dim>::measure;
@@ -110,7 +112,7 @@ class verlet_list {
         m_packed_build = -1;
         return false;
       }
-      m_packed.write_tags(tag);
+      m_packed.write_tags(tag, diameter);
       m_packed_build = m_builds;
     }
     m_packed.load(x, box, m_images.images());

@@ -2,6 +2,7 @@
 /// \file
 /// Hertzian contact repulsion.
 
+#include <algorithm>
 #include <cmath>
 
 #include "concepts.hpp"
@@ -26,6 +27,18 @@ struct hertzian {
     const Scalar delta_3_2 = delta * sqrt(delta);
     return {Scalar(2) / Scalar(5) * epsilon * delta * delta_3_2, epsilon * delta_3_2 * inv_d / r};
   }
+  /// The same from r^2, rinv = 1/r and inv_d = 1/D, for scalars and SIMD lanes alike (the
+  /// exponent 5/2 fixed at compile time: one square root, no pow). delta is clamped at 0 before
+  /// the root, so a pair that rounds to delta <= 0 gets exactly zero, and lanes beyond the
+  /// cutoff (which the loop discards) stay finite.
+  template <class V>
+  pair_eval<V> evaluate_rinv(const V& r2, const V& rinv, const V& inv_d) const noexcept {
+    using std::max;
+    using std::sqrt;
+    const V delta = max(V(Scalar(1)) - r2 * rinv * inv_d, V(Scalar(0)));
+    const V delta_3_2 = delta * sqrt(delta);
+    return {(Scalar(2) / Scalar(5) * epsilon) * (delta * delta_3_2), (epsilon * inv_d) * (delta_3_2 * rinv)};
+  }
   Scalar energy(Scalar r, Scalar d) const noexcept {
     using std::sqrt;
     if (!(r < d)) return Scalar(0);
@@ -42,5 +55,6 @@ struct hertzian {
 };
 static_assert(PairPotentialWithCurvature<hertzian<double>>);
 static_assert(PairPotentialWithCurvature<hertzian<long double>>);
+static_assert(BatchedPairPotential<hertzian<double>> && BatchedPairPotential<hertzian<long double>>);
 
 }  // namespace jampack

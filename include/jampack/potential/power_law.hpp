@@ -2,6 +2,7 @@
 /// \file
 /// Soft repulsion with a general exponent.
 
+#include <algorithm>
 #include <cmath>
 
 #include "concepts.hpp"
@@ -10,7 +11,8 @@ namespace jampack {
 
 /// General soft-sphere repulsion (Durian 1995; O'Hern et al. 2003):
 ///   V(r) = (epsilon/alpha) (1 - r/D)^alpha for r < D, else 0,   alpha > 1.
-/// alpha = 2 is `harmonic`, alpha = 5/2 is `hertzian`; those two avoid the pow() call.
+/// alpha = 2 is `harmonic`, alpha = 5/2 is `hertzian`: those two fix the exponent at compile time
+/// and avoid the pow() call, this one takes it at run time.
 /// Force on i: epsilon delta^(alpha-1) / D along r_ij; d2V/dr2 = (alpha-1) epsilon delta^(alpha-2) / D^2.
 template <class Scalar = double>
 struct power_law {
@@ -28,6 +30,18 @@ struct power_law {
     const Scalar delta_am1 = pow(delta, alpha - Scalar(1));
     return {epsilon * delta_am1 * delta / alpha, epsilon * delta_am1 * inv_d / r};
   }
+  /// The same from r^2, rinv = 1/r and inv_d = 1/D, for scalars and SIMD lanes alike: the
+  /// exponent is known at run time only, so one pow per pair (std::pow for scalars, the lanes'
+  /// own for SIMD: core/simd_math.hpp). delta is clamped at 0, so a pair that rounds to
+  /// delta <= 0 gets exactly zero and lanes beyond the cutoff stay finite.
+  template <class V>
+  pair_eval<V> evaluate_rinv(const V& r2, const V& rinv, const V& inv_d) const noexcept {
+    using std::max;
+    using std::pow;
+    const V delta = max(V(Scalar(1)) - r2 * rinv * inv_d, V(Scalar(0)));
+    const V delta_am1 = pow(delta, V(alpha - Scalar(1)));
+    return {(epsilon / alpha) * (delta_am1 * delta), (epsilon * inv_d) * (delta_am1 * rinv)};
+  }
   Scalar energy(Scalar r, Scalar d) const noexcept {
     using std::pow;
     if (!(r < d)) return Scalar(0);
@@ -42,5 +56,6 @@ struct power_law {
 };
 static_assert(PairPotentialWithCurvature<power_law<double>>);
 static_assert(PairPotentialWithCurvature<power_law<long double>>);
+static_assert(BatchedPairPotential<power_law<double>> && BatchedPairPotential<power_law<long double>>);
 
 }  // namespace jampack

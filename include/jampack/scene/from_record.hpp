@@ -1,9 +1,11 @@
 #pragma once
 /// \file
 /// The scene of a configuration record, with the fastest layout that computes its physics: a
-/// record whose diameters take at most two values gets two size classes (the packed SIMD
-/// kernel, where it can run for the scalar and the potential), any other per-particle
-/// diameters. Both give the same energies and forces; scene.kernel_name() says which loop runs.
+/// record whose diameters take at most two values gets two size classes (tables of the pair
+/// classes in the packed SIMD kernel, where it can run for the scalar and the potential), any
+/// other (the paper's PD model) per-particle diameters, which the packed kernel reads along with
+/// the positions (about 5% dearer per evaluation: docs/performance.md). Both give the same
+/// energies and forces; scene.kernel_name() says which loop runs.
 
 #include <utility>
 

@@ -47,6 +47,7 @@
 #include <cstring>
 #include <memory>
 #include <new>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -110,6 +111,9 @@ class image_codes {
   bool m_overflow = false;
 };
 
+/// The `diameter` argument of `packed_pairs::write_tags` where sizes come in classes.
+struct no_diameters {};
+
 template <int Dim>
 class packed_pairs {
  public:
@@ -129,7 +133,9 @@ class packed_pairs {
     return m_columns.size() - static_cast<std::size_t>(prefetch_distance * m_width);
   }
   const double* position_rows() const noexcept { return m_x.data(); }
-  /// Particle of a real slot (-1 for the empty rows of the last slice).
+  /// One diameter per row (real, ghost and padding rows alike), where `write_tags` was given
+  /// the particles' diameters; empty otherwise.
+  const double* diameter_rows() const noexcept { return m_d.data(); }
 
   /// Packs the half list `begin`/`neighbors` (row i: partners j > i, `codes` their images) of
   /// n particles, rows taken in `order`.
@@ -245,9 +251,12 @@ class packed_pairs {
   static constexpr int prefetch_distance = 16;
 
   /// Writes what stays fixed until the next build: the w column of every row (`tag(i)`, the
-  /// size class of particle i, and the force offset) and the positions of the padding rows.
-  template <class Tag>
-  void write_tags(Tag&& tag) {
+  /// size class of particle i, and the force offset), the positions of the padding rows and,
+  /// unless `diameter` is `no_diameters`, the table of row diameters (`diameter(i)` for the
+  /// rows of particle i and its ghosts, 1 for the padding rows).
+  template <class Tag, class Diameter = no_diameters>
+  void write_tags(Tag&& tag, Diameter&& diameter = {}) {
+    write_diameters(diameter);
     double* xr = m_x.data();
     auto w_of = [&](index_type p) {
       return std::bit_cast<double>((static_cast<std::uint64_t>(Dim * static_cast<std::uint64_t>(p)) << 32) |
@@ -267,6 +276,18 @@ class packed_pairs {
       row[0] = row[1] = far_away;
       row[2] = Dim == 3 ? far_away : 0.0;
       row[3] = w_of(k % m_n);
+    }
+  }
+
+  template <class Diameter>
+  void write_diameters(const Diameter& diameter) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<Diameter>, no_diameters>) {
+      m_d.clear();
+    } else {
+      m_d.assign(m_x.size() / 4, 1.0);
+      for (index_type s = 0; s < m_n; ++s) m_d[static_cast<std::size_t>(s)] = diameter(m_particle[static_cast<std::size_t>(s)]);
+      for (std::size_t g = 0; g < m_ghost_particle.size(); ++g)
+        m_d[static_cast<std::size_t>(m_rows) + g] = diameter(m_ghost_particle[g]);
     }
   }
 
@@ -369,6 +390,7 @@ class packed_pairs {
   std::vector<std::int32_t> m_columns;        // width slots per column
   index_type m_n = 0;
   std::vector<double, cache_aligned_allocator<double>> m_x;
+  std::vector<double, cache_aligned_allocator<double>> m_d;  // row -> diameter (per-particle sizes)
   std::vector<vector_t<Dim, double>> m_shift;
   // build scratch, kept to avoid reallocations
   std::vector<index_type> m_load, m_entry_begin, m_fill, m_entry_partner, m_entry_slot;

@@ -29,11 +29,51 @@ struct packed_totals {
   index_type contacts = 0;
 };
 
+/// Squared cutoff and 1/D_ij of the pairs of one column, one lane each.
+template <class L>
+struct lane_pair_sizes {
+  typename L::vec rc2, inv_d;
+};
+
+/// Pair sizes of the packed kernel from size classes (ClassedDispersity): the pair class
+/// c_i K + c_j of the w columns indexes register tables of r_c^2 and 1/D_ij, filled once per
+/// evaluation; no arithmetic per pair.
+template <class L>
+struct class_pair_sizes {
+  typename L::table rc2_t, inv_d_t;
+  std::uint64_t classes;  // K
+  class_pair_sizes(const double (&rc2)[8], const double (&inv_d)[8], std::uint64_t k) noexcept
+      : rc2_t(L::make_table(rc2)), inv_d_t(L::make_table(inv_d)), classes(k) {}
+  /// What the pairs of slice s need of its own rows (wi their w column): c_i K.
+  typename L::tag rows(index_type, typename L::tag wi) const noexcept { return L::scale_tag(wi, classes); }
+  lane_pair_sizes<L> pair(typename L::tag ti, typename L::tag tj, const std::int32_t*) const noexcept {
+    const typename L::tag c = L::add_tags(ti, tj);
+    return {L::lookup(rc2_t, c), L::lookup(inv_d_t, c)};
+  }
+};
+
+/// Pair sizes of the packed kernel from per-particle diameters (any other dispersity): D_i read
+/// from the list's table of row diameters (packed_pairs::diameter_rows, by the same slots as
+/// the positions), D_ij = (D_i + D_j)/2, r_c = D_ij (contact potentials: the scene checks
+/// cutoff(D) = D) and one division 1/D_ij per pair: the generic loop's very doubles.
+template <class L>
+struct particle_pair_sizes {
+  const double* d;  // one diameter per row
+  typename L::vec rows(index_type s, typename L::tag) const noexcept {
+    return L::load(d + L::width * static_cast<std::ptrdiff_t>(s));
+  }
+  lane_pair_sizes<L> pair(typename L::vec di, typename L::tag, const std::int32_t* slot) const noexcept {
+    using vec = typename L::vec;
+    const vec dij = vec(0.5) * (di + L::gather_rows(d, slot));
+    return {dij * dij, vec(1.0) / dij};
+  }
+};
+
 /// The packed pair kernel: one pass over the sliced rows of a packed Verlet list
 /// (neighbor/detail/packed_pairs.hpp) in lanes of `L` (core/simd.hpp). A slice holds W rows i in
 /// W lanes; each column brings one partner j per lane. Per column: the separations
-/// (x_i - x_ghost_j: images were fixed at the build), r^2, the lane mask r^2 < r_c^2 from a
-/// register table indexed by the pair's size classes, one full-precision 1/r, the potential's
+/// (x_i - x_ghost_j: images were fixed at the build), r^2, the lane mask r^2 < r_c^2 with r_c^2
+/// and 1/D_ij from `Sizes` (class_pair_sizes or particle_pair_sizes), one full-precision 1/r, the potential's
 /// batched formula, and the masked results: no branch depends on data, so nothing mispredicts
 /// on the contact test. Forces on i stay in registers for the whole slice; forces on j are
 /// subtracted from the caller's force matrix lane after lane (at the offset carried by the row:
@@ -43,9 +83,9 @@ struct packed_totals {
 /// Without ghosts (one lane, the portable backend) the separation takes the box's own minimum
 /// image and r^2 its squaredNorm, which makes the result agree with the generic loop to the bit
 /// pair by pair.
-template <unsigned What, class L, int Dim, bool Ghosts, class Potential, class Box>
-packed_totals packed_pass(const packed_pairs<Dim>& pk, const Potential& potential, const Box& box, const double (&rc2)[8],
-                          const double (&inv_d)[8], std::uint64_t classes, double* forces) {
+template <unsigned What, class L, int Dim, bool Ghosts, class Potential, class Box, class Sizes>
+packed_totals packed_pass(const packed_pairs<Dim>& pk, const Potential& potential, const Box& box, const Sizes& sizes,
+                          double* forces) {
   static_assert(Ghosts || L::width == 1, "only the one-lane backend takes minimum images in the loop");
   using vec = typename L::vec;
   using tag = typename L::tag;
@@ -54,8 +94,8 @@ packed_totals packed_pass(const packed_pairs<Dim>& pk, const Potential& potentia
   constexpr bool f_on = (What & want_forces) != 0;
   constexpr bool w_on = (What & want_virial) != 0;
   constexpr int n_w = w_on ? Dim * (Dim + 1) / 2 : 0;
-  const typename L::table rc2_t = L::make_table(rc2), inv_d_t = L::make_table(inv_d);
-  const Potential pot = potential;  // a local copy: stores to the force rows cannot alias it
+  const Potential pot = potential;  // local copies: stores to the force rows cannot alias them
+  const Sizes sz = sizes;
   lane_sums<L, 1 + n_w> acc;
   long contacts = 0;
   // Forces on partners go out `defer` columns late: each partner update is a load and a store
@@ -73,7 +113,7 @@ packed_totals packed_pass(const packed_pairs<Dim>& pk, const Potential& potentia
     vec xi, yi, zi;
     tag wi;
     L::load_rows(xr + 4 * W * static_cast<std::ptrdiff_t>(s), xi, yi, zi, wi);
-    const tag ti = L::scale_tag(wi, classes);
+    const auto ti = sz.rows(s, wi);
     vec fxi = L::zero(), fyi = L::zero(), fzi = L::zero();
     const index_type end = first[s + 1];
     for (index_type c = first[s]; c < end; ++c) {
@@ -103,11 +143,11 @@ packed_totals packed_pass(const packed_pairs<Dim>& pk, const Potential& potentia
       } else {
         r2 = L::fma(dy, dy, dx * dx);
       }
-      const tag pair_class = L::add_tags(ti, tj);
-      const typename L::mask in = L::less(r2, L::lookup(rc2_t, pair_class));
+      const lane_pair_sizes<L> ps = sz.pair(ti, tj, slot);
+      const typename L::mask in = L::less(r2, ps.rc2);
       contacts += L::count(in);
       const vec rinv = L::rsqrt(r2);
-      const pair_eval<vec> pe = pot.evaluate_rinv(r2, rinv, L::lookup(inv_d_t, pair_class));
+      const pair_eval<vec> pe = pot.evaluate_rinv(r2, rinv, ps.inv_d);
       if constexpr (e_on) acc[0] = acc[0] + L::select(in, pe.energy);
       if constexpr (f_on || w_on) {
         const vec f = L::select(in, pe.force_over_r);
