@@ -2,7 +2,8 @@
 // phi = 0.66 (bench/support/packings.hpp), against N, packing (relaxed by FIRE, or random and
 // unrelaxed), neighbor policy, scalar type and loop (the packed kernel, or the generic loop).
 // Also the Verlet rebuild and the skin trade-off: evaluation cost against FIRE steps with
-// rebuilds.
+// rebuilds, and (model/...) the PD model and the Hertzian and power-law potentials against BD
+// harmonic at N = 2000.
 //
 // Counters are plain numbers computed from the CPU time of the timed loop (std::clock: the
 // benchmark machine is shared, and wall time counts the time other jobs hold the core):
@@ -90,14 +91,14 @@ void BM_evaluate(benchmark::State& state) {
 }
 
 /// Size models and potentials side by side at N = 2000, skin 0.1, on relaxed packings: the BD
-/// packing (harmonic, Hertzian, power law: the same pairs, other formulas) and the PD one
-/// (relaxed harmonic PD: per-particle diameters).
+/// packing (harmonic, Hertzian, power law at alpha 2.7 and 7/2: the same pairs, other formulas)
+/// and the PD one (relaxed harmonic PD: per-particle diameters).
 /// `Pot` names the potential by a type with a static make().
 enum class sizes_model { bd, pd };
 template <sizes_model Sizes, class Pot, bool Generic = false>
 void BM_model(benchmark::State& state) {
   const index_type n = 2000;
-  auto run = [&](auto p) {
+  auto run = [&](const auto& p) {
     scene sc(Pot::make(), p.sizes, p.box, verlet_list<3>(0.1));
     time_evaluations<Generic>(state, sc, p.x);
   };
@@ -191,6 +192,9 @@ struct hertzian_pot {
 struct power_law_pot {  // a run-time exponent: one pow per pair
   static power_law<> make() { return {1.0, 2.7}; }
 };
+struct power_law_7_2_pot {  // alpha = 7/2 fixed at compile time: products and one square root
+  static half_integer_power_law<double, 7> make() { return {}; }
+};
 #define JAMPACK_BENCH_MODEL(sizes, pot)                                                                       \
   BENCHMARK_TEMPLATE(BM_model, sizes_model::sizes, pot##_pot)->Name("model/" #sizes "/" #pot)->ComputeStatistics("min", fastest); \
   BENCHMARK_TEMPLATE(BM_model, sizes_model::sizes, pot##_pot, true)                                          \
@@ -202,6 +206,7 @@ JAMPACK_BENCH_MODEL(bd, hertzian);
 JAMPACK_BENCH_MODEL(pd, hertzian);
 JAMPACK_BENCH_MODEL(bd, power_law);
 JAMPACK_BENCH_MODEL(pd, power_law);
+JAMPACK_BENCH_MODEL(bd, power_law_7_2);
 BENCHMARK(BM_fire_steps)->Name("fire_steps/skin")->Arg(0)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(300)->Iterations(3)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", fastest);
 
 }  // namespace

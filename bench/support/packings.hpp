@@ -61,12 +61,15 @@ inline const packing<double>& relaxed_cell(index_type n0) {
   return cache.emplace(n0, std::move(p)).first->second;
 }
 
-/// The paper's PD model at phi = 0.66, n particles, relaxed (made anew per call).
-inline packing<double, polydisperse<double>> relaxed_pd(index_type n, std::uint64_t seed = 1) {
-  auto r = random_packing<box3<double>>(paper_polydisperse<double>(n, seed), n, 0.66, seed);
+/// The paper's PD model at phi = 0.66, n particles, relaxed (cached per process).
+inline const packing<double, polydisperse<double>>& relaxed_pd(index_type n) {
+  static std::map<index_type, packing<double, polydisperse<double>>> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  auto r = random_packing<box3<double>>(paper_polydisperse<double>(n, 1), n, 0.66, 1);
   packing<double, polydisperse<double>> p{r.box, r.sizes, r.x};
   relax(p);
-  return p;
+  return cache.emplace(n, std::move(p)).first->second;
 }
 
 /// A relaxed packing of n = n0 k^3 particles, n0 = 2000 if n = 2000, else 1000.

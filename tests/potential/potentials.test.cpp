@@ -1,7 +1,9 @@
 // Pair potentials V(r; D) = (epsilon/alpha) (1 - r/D)^alpha for r < D, else 0: zero at and
 // beyond contact (and the scene never sees a pair there), force_over_r = -(1/r) dV/dr and
 // stiffness = d2V/dr2 against finite differences of energy(), E ~ delta^alpha, and power_law at
-// alpha = 2 and 5/2 against harmonic and hertzian. Every check in double and long double.
+// alpha = 2 and 5/2 against harmonic and hertzian, half_integer_power_law (alpha fixed at compile
+// time) against power_law, and the batched form evaluate_rinv against evaluate. Every check in
+// double and long double.
 
 #include <doctest/doctest.h>
 
@@ -51,8 +53,22 @@ struct power_law_3_case {
   static S alpha() { return S(3); }
 };
 
-#define JT_POTENTIALS(S) \
-  harmonic_case<S>, harmonic_eps3_case<S>, hertzian_case<S>, power_law_17_case<S>, power_law_3_case<S>
+template <class S>
+struct half_integer_7_case {  // alpha = 7/2 fixed at compile time
+  using scalar = S;
+  static half_integer_power_law<S, 7> make() { return {S(2)}; }
+  static S alpha() { return S(7) / S(2); }
+};
+template <class S>
+struct half_integer_6_case {  // alpha = 3: products only
+  using scalar = S;
+  static half_integer_power_law<S, 6> make() { return {S(1)}; }
+  static S alpha() { return S(3); }
+};
+
+#define JT_POTENTIALS(S)                                                                                       \
+  harmonic_case<S>, harmonic_eps3_case<S>, hertzian_case<S>, power_law_17_case<S>, power_law_3_case<S>, \
+      half_integer_7_case<S>, half_integer_6_case<S>
 #define JT_ALL_POTENTIALS JT_POTENTIALS(double), JT_POTENTIALS(long double)
 
 template <class S>
@@ -246,5 +262,48 @@ TEST_CASE_TEMPLATE("power_law with alpha = 2 is harmonic and with alpha = 5/2 is
       CHECK(rel_err(h52.evaluate(r, d).energy, p52.evaluate(r, d).energy) <= tol);
       CHECK(rel_err(h52.evaluate(r, d).force_over_r, p52.evaluate(r, d).force_over_r) <= tol);
       CHECK(rel_err(h52.stiffness(r, d), p52.stiffness(r, d)) <= tol);
+    }
+}
+
+TEST_CASE_TEMPLATE("half_integer_power_law at alpha = 3 and 7/2 is power_law at the same alpha", S, double, long double) {
+  const half_integer_power_law<S, 6> h3{S(3)};
+  const power_law<S> p3{S(3), S(3)};
+  const half_integer_power_law<S, 7> h72{S(3)};
+  const power_law<S> p72{S(3), S(7) / S(2)};
+  CHECK(h3.exponent() == p3.exponent());
+  CHECK(h72.exponent() == p72.exponent());
+  const S tol = 64 * eps<S>();
+  for (S d : contact_distances<S>())
+    for (S delta : overlaps<S>()) {
+      const S r = d * (1 - delta);
+      CAPTURE(d);
+      CAPTURE(delta);
+      CHECK(rel_err(h3.energy(r, d), p3.energy(r, d)) <= tol);
+      CHECK(rel_err(h3.evaluate(r, d).force_over_r, p3.evaluate(r, d).force_over_r) <= tol);
+      CHECK(rel_err(h3.stiffness(r, d), p3.stiffness(r, d)) <= tol);
+      CHECK(rel_err(h72.energy(r, d), p72.energy(r, d)) <= tol);
+      CHECK(rel_err(h72.evaluate(r, d).force_over_r, p72.evaluate(r, d).force_over_r) <= tol);
+      CHECK(rel_err(h72.stiffness(r, d), p72.stiffness(r, d)) <= tol);
+    }
+}
+
+TEST_CASE_TEMPLATE("evaluate_rinv(r^2, 1/r, 1/D), the batched form the loops call, is evaluate(r, D) to rounding", P,
+                   JT_ALL_POTENTIALS) {
+  using S = typename P::scalar;
+  const auto pot = P::make();
+  static_assert(BatchedPairPotential<decltype(pot)>);
+  using std::sqrt;
+  for (S d : contact_distances<S>())
+    for (S delta : overlaps<S>()) {
+      const S r = d * (1 - delta), r2 = r * r;
+      CAPTURE(d);
+      CAPTURE(delta);
+      const auto ref = pot.evaluate(r, d);
+      const auto batched = pot.evaluate_rinv(r2, S(1) / sqrt(r2), S(1) / d);
+      // delta = 1 - r/D is formed from rounded operands: its relative error is eps / delta,
+      // raised to the power alpha in the energy
+      const S tol = 32 * eps<S>() * P::alpha() / delta;
+      CHECK(rel_err(batched.energy, ref.energy) <= tol);
+      CHECK(rel_err(batched.force_over_r, ref.force_over_r) <= tol);
     }
 }

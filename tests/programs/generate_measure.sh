@@ -32,5 +32,8 @@ done
 "$BIN/jampack-generate" --dim 2 --sizes pd --N 300 --phi 0.85 --seed 4 --output q.xyz > /dev/null || { echo "generate 2D failed"; exit 1; }
 "$BIN/jampack-measure" --input q.xyz > q.txt || { echo "measure 2D failed"; exit 1; }
 check "2D phi" "$(value_of phi q.txt)" "v > 0.8499999 && v < 0.8500001"
+# a PD file, read without any option, runs the loop a BD file runs (the packed kernel reads
+# per-particle diameters where the build has SIMD lanes; the generic loop in both otherwise)
+[ "$(value_of kernel q.txt)" = "$(value_of kernel m.txt)" ] && echo "ok: PD runs the BD file's loop ($(value_of kernel q.txt))" || { echo "FAIL: PD kernel $(value_of kernel q.txt), BD $(value_of kernel m.txt)"; failures=$((failures + 1)); }
 [ -n "$(value_of sigma_xy q.txt)" ] && echo "ok: 2D reports sigma_xy" || { echo "FAIL: no sigma_xy"; failures=$((failures + 1)); }
 finish

@@ -2,7 +2,8 @@
 // every coordinate, for each potential x dimension x dispersity x boundary, at strains 0, 0.3,
 // 0.49, 0.51 (either side of the tilt flip at 1/2) and 7.3, in double and long double. Built
 // again with -march=native, where the double cases of harmonic, Hertzian and the power law
-// (alpha 2 and 2.7), two classes or per-particle diameters, run the packed SIMD kernel.
+// (alpha 2 and 2.7 at run time, 7/2 at compile time), two classes or per-particle diameters,
+// run the packed SIMD kernel.
 
 #include <doctest/doctest.h>
 
@@ -18,6 +19,7 @@ using namespace jt;
       scene_case<D, S, hertzian, sizes_kind::pd, lees_edwards_box>,                                     \
       scene_case<D, S, power_law, sizes_kind::bd, lees_edwards_box>,                                    \
       scene_case<D, S, power_law_2_7, sizes_kind::pd, lees_edwards_box>,                                \
+      scene_case<D, S, power_law_7_2, sizes_kind::bd, lees_edwards_box>,                                \
       scene_case<D, S, harmonic, sizes_kind::bd, periodic_box>,                                         \
       scene_case<D, S, hertzian, sizes_kind::mono, periodic_box>
 

@@ -4,7 +4,7 @@
 // tilt flip, at large strain, after random moves, after affine shear steps and after a volume
 // change, all of which it must follow without a stale list; for bidisperse (two classes) and
 // polydisperse (per-particle diameters) sizes, and for harmonic, Hertzian and power-law
-// (alpha = 2.7, the lanes' own pow) pairs. Built twice by CMake: portable (one lane, the
+// (alpha = 2.7, the lanes' own pow; 7/2 fixed at compile time) pairs. Built twice by CMake: portable (one lane, the
 // scalar layout forced on below) and with -march=native (AVX2 / AVX-512 lanes).
 
 #define JAMPACK_PACKED_SCALAR 1  // run the packed layout even where no SIMD lanes are compiled
@@ -36,6 +36,8 @@ template <int Dim>
 using bd_power = lee_case<Dim, sizes_kind::bd, power_law_2_7>;
 template <int Dim>
 using pd_power = lee_case<Dim, sizes_kind::pd, power_law_2_7>;
+template <int Dim>
+using pd_power_7_2 = lee_case<Dim, sizes_kind::pd, power_law_7_2>;  // 7/2 at compile time
 
 /// Largest difference between the two loops, each against its own scale: eps times the box
 /// length (ghost images and rounded nearest images both lose an ulp of L per separation) times
@@ -98,7 +100,7 @@ TEST_CASE("the packed kernel runs for bidisperse and polydisperse harmonic spher
 
 TEST_CASE_TEMPLATE("packed kernel equals the generic loop at strains 0, 0.3, 0.49, 0.51, 7.3 (2D and 3D)", Case,
                    bd_case<2>, bd_case<3>, pd_case<2>, pd_case<3>, bd_hertz<2>, bd_hertz<3>, pd_hertz<3>,
-                   bd_power<2>, bd_power<3>, pd_power<3>) {
+                   bd_power<2>, bd_power<3>, pd_power<3>, pd_power_7_2<3>) {
   check_strain_series<Case>();
 }
 

@@ -29,6 +29,10 @@ struct power_law_2_7 : power_law<S> {
   power_law_2_7() : power_law<S>{S(1), S(2.7)} {}
 };
 
+/// The power law at alpha = 7/2 fixed at compile time (products and one square root, no pow).
+template <class S>
+using power_law_7_2 = half_integer_power_law<S, 7>;
+
 /// A test case: dimension, scalar, potential, dispersity and boundary, as one type.
 template <int Dim, class S, template <class> class Pot, sizes_kind K, template <int, class> class Box>
 struct scene_case {

@@ -61,6 +61,7 @@ struct lanes_scalar {
   static tag add_tags(tag a, tag b) noexcept { return a + b; }
 
   static vec zero() noexcept { return 0.0; }
+  /// W consecutive doubles (aligned to the lanes' width in the SIMD backends).
   static vec load(const double* p) noexcept { return p[0]; }
   /// Entry slot[l] / 4 of a table with one double per row (slots are row offsets in doubles).
   static vec gather_rows(const double* t, const std::int32_t* slot) noexcept { return t[slot[0] >> 2]; }

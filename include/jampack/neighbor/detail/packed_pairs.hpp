@@ -279,6 +279,7 @@ class packed_pairs {
     }
   }
 
+  /// The table of row diameters (see write_tags); cleared for `no_diameters`.
   template <class Diameter>
   void write_diameters(const Diameter& diameter) {
     if constexpr (std::is_same_v<std::remove_cvref_t<Diameter>, no_diameters>) {
