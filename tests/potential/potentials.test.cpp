@@ -240,51 +240,32 @@ TEST_CASE_TEMPLATE("E ~ delta^alpha: energies at two overlaps are in the ratio (
   }
 }
 
-TEST_CASE_TEMPLATE("power_law with alpha = 2 is harmonic and with alpha = 5/2 is hertzian", S, double, long double) {
-  const harmonic<S> h2{S(3)};
-  const power_law<S> p2{S(3), S(2)};
-  const hertzian<S> h52{S(3)};
-  const power_law<S> p52{S(3), S(5) / S(2)};
-  CHECK(h2.exponent() == p2.exponent());
-  CHECK(h52.exponent() == p52.exponent());
-  // the energy prefactor epsilon / alpha: 1/2 and 2/5 in the scalar's own precision
-  const S tol = 16 * eps<S>();
+/// Two potentials give the same law: exponent, energy, force and stiffness at every contact
+/// distance and overlap, to tol relative.
+template <class A, class B, class S>
+void check_same_law(const A& a, const B& b, S tol) {
+  CHECK(a.exponent() == b.exponent());
   for (S d : contact_distances<S>())
     for (S delta : overlaps<S>()) {
       const S r = d * (1 - delta);
       CAPTURE(d);
       CAPTURE(delta);
-      CHECK(rel_err(h2.energy(r, d), p2.energy(r, d)) <= tol);
-      CHECK(rel_err(h2.evaluate(r, d).energy, p2.evaluate(r, d).energy) <= tol);
-      CHECK(rel_err(h2.evaluate(r, d).force_over_r, p2.evaluate(r, d).force_over_r) <= tol);
-      CHECK(rel_err(h2.stiffness(r, d), p2.stiffness(r, d)) <= tol);
-      CHECK(rel_err(h52.energy(r, d), p52.energy(r, d)) <= tol);
-      CHECK(rel_err(h52.evaluate(r, d).energy, p52.evaluate(r, d).energy) <= tol);
-      CHECK(rel_err(h52.evaluate(r, d).force_over_r, p52.evaluate(r, d).force_over_r) <= tol);
-      CHECK(rel_err(h52.stiffness(r, d), p52.stiffness(r, d)) <= tol);
+      CHECK(rel_err(a.energy(r, d), b.energy(r, d)) <= tol);
+      CHECK(rel_err(a.evaluate(r, d).energy, b.evaluate(r, d).energy) <= tol);
+      CHECK(rel_err(a.evaluate(r, d).force_over_r, b.evaluate(r, d).force_over_r) <= tol);
+      CHECK(rel_err(a.stiffness(r, d), b.stiffness(r, d)) <= tol);
     }
 }
 
+TEST_CASE_TEMPLATE("power_law with alpha = 2 is harmonic and with alpha = 5/2 is hertzian", S, double, long double) {
+  // the energy prefactor epsilon / alpha: 1/2 and 2/5 in the scalar's own precision
+  check_same_law(harmonic<S>{S(3)}, power_law<S>{S(3), S(2)}, 16 * eps<S>());
+  check_same_law(hertzian<S>{S(3)}, power_law<S>{S(3), S(5) / S(2)}, 16 * eps<S>());
+}
+
 TEST_CASE_TEMPLATE("half_integer_power_law at alpha = 3 and 7/2 is power_law at the same alpha", S, double, long double) {
-  const half_integer_power_law<S, 6> h3{S(3)};
-  const power_law<S> p3{S(3), S(3)};
-  const half_integer_power_law<S, 7> h72{S(3)};
-  const power_law<S> p72{S(3), S(7) / S(2)};
-  CHECK(h3.exponent() == p3.exponent());
-  CHECK(h72.exponent() == p72.exponent());
-  const S tol = 64 * eps<S>();
-  for (S d : contact_distances<S>())
-    for (S delta : overlaps<S>()) {
-      const S r = d * (1 - delta);
-      CAPTURE(d);
-      CAPTURE(delta);
-      CHECK(rel_err(h3.energy(r, d), p3.energy(r, d)) <= tol);
-      CHECK(rel_err(h3.evaluate(r, d).force_over_r, p3.evaluate(r, d).force_over_r) <= tol);
-      CHECK(rel_err(h3.stiffness(r, d), p3.stiffness(r, d)) <= tol);
-      CHECK(rel_err(h72.energy(r, d), p72.energy(r, d)) <= tol);
-      CHECK(rel_err(h72.evaluate(r, d).force_over_r, p72.evaluate(r, d).force_over_r) <= tol);
-      CHECK(rel_err(h72.stiffness(r, d), p72.stiffness(r, d)) <= tol);
-    }
+  check_same_law(half_integer_power_law<S, 6>{S(3)}, power_law<S>{S(3), S(3)}, 64 * eps<S>());
+  check_same_law(half_integer_power_law<S, 7>{S(3)}, power_law<S>{S(3), S(7) / S(2)}, 64 * eps<S>());
 }
 
 TEST_CASE_TEMPLATE("evaluate_rinv(r^2, 1/r, 1/D), the batched form the loops call, is evaluate(r, D) to rounding", P,
