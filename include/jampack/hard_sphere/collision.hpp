@@ -42,6 +42,31 @@ constexpr S collision_time(S b, S v2, S c, S sigma, S a) noexcept {
   return c / (-B + sqrt(B * B - A * c));  // A <= 0 < C: disc >= B^2, denominator > 0
 }
 
+/// A lower bound on collision_time(b, v2, c, sigma, a) without its square root, written without
+/// branches (every case computed, the answer selected) so that a loop over many pairs
+/// vectorizes (a square root would not: it may set errno; nor would arithmetic inside `?:`,
+/// which the compiler may not speculate). Exact where collision_time needs no root (+inf for
+/// a pair that misses or recedes, the contact cases); for an approaching pair apart,
+/// sqrt(disc) <= -B gives tau >= C / (-2B), lowered by 1e-10 relative so that rounding cannot
+/// lift it above the exact time; 0 when growth outruns the pair (A <= 0 < C). The EDMD
+/// computes the exact time only for the pairs whose bound beats its best so far.
+template <class S>
+constexpr S collision_time_lower_bound(S b, S v2, S c, S sigma, S a) noexcept {
+  const S inf = std::numeric_limits<S>::infinity();
+  const S A = v2 - a * a;
+  const S B = b - sigma * a;
+  const S disc = B * B - A * c;
+  const S again = S(-2) * B / A;
+  const S approach = c / (S(-2) * B) * S(1 - 1e-10);
+  // one select at a time (the compiler if-converts these; nested or && / || ones it does not)
+  S touching = A < S(0) ? again : inf;
+  touching = B < S(0) ? S(0) : touching;
+  S apart = B >= S(0) ? inf : approach;
+  apart = disc < S(0) ? inf : apart;
+  apart = A > S(0) ? apart : S(0);
+  return c <= S(0) ? touching : apart;
+}
+
 /// The same from vectors: r = r_i - r_j (minimum image), v = v_i - v_j.
 template <class V, class S>
 S collision_time(const V& r, const V& v, S sigma, S a = S(0)) noexcept {

@@ -38,6 +38,7 @@
 
 #include "../core/error.hpp"
 #include "../core/random.hpp"
+#include "bucket_calendar.hpp"
 #include "collision.hpp"
 #include "event_calendar.hpp"
 #include "system.hpp"
@@ -124,10 +125,55 @@ struct edmd_result {
   bool ok() const noexcept { return status != edmd_status::overlap && status != edmd_status::box_too_small; }
 };
 
+namespace detail {
+
+/// Particle i as the candidate loop sees it: position and velocity at the present time `now`
+/// (its own local time already advanced), diameter d (at time 0 of the clock), the box, and
+/// the growth factor f = 1 + g now with rate g.
+template <int Dim, class S>
+struct pair_frame {
+  std::array<S, Dim> r, v, l, half;
+  S d, f, g, now;
+};
+
+/// For m candidates stored as columns of `room` (x.., v.., local time, diameter), the
+/// minimum-image quadratic of each pair with i (b = r.v, v2 = v.v, c2 = r.r - sigma^2, r and v
+/// relative, j advanced to now) and collision_time_lower_bound, into four columns of `out`.
+/// One loop without branches over restrict pointers: the compiler vectorizes it.
+template <int Dim, class S>
+void pair_quadratics(std::size_t m, std::size_t room, const S* __restrict in, S* __restrict out, const pair_frame<Dim, S>& frame) noexcept {
+  const pair_frame<Dim, S> q = frame;
+  for (std::size_t c = 0; c < m; ++c) {
+    const S dtj = q.now - in[2 * Dim * room + c];
+    S b = 0, dr2 = 0, v2 = 0;
+    for (int k = 0; k < Dim; ++k) {
+      const S xj = in[static_cast<std::size_t>(k) * room + c], vj = in[static_cast<std::size_t>(Dim + k) * room + c];
+      S dk = q.r[k] - (xj + vj * dtj);
+      // |d| <= L here (both positions lie in [0, L] up to round-off): one shift is the image;
+      // both shifts computed, then selected (no branch)
+      const S down = dk - q.l[k], up = dk + q.l[k];
+      dk = dk > q.half[k] ? down : (dk < -q.half[k] ? up : dk);
+      const S u = q.v[k] - vj;
+      b += dk * u;
+      dr2 += dk * dk;
+      v2 += u * u;
+    }
+    const S sigma0 = S(0.5) * (q.d + in[(2 * Dim + 1) * room + c]);
+    const S sigma = sigma0 * q.f;
+    const S c2 = dr2 - sigma * sigma;
+    out[c] = b;
+    out[room + c] = v2;
+    out[2 * room + c] = c2;
+    out[3 * room + c] = collision_time_lower_bound<S>(b, v2, c2, sigma, sigma0 * q.g);
+  }
+}
+
+}  // namespace detail
+
 /// EDMD driver over a hard_sphere_system, which it reads at construction (and at load()) and
 /// writes back, synchronised, at the end of every run(). Velocities, local times, cells and the
 /// calendar live here.
-template <int Dim, class S = double, EventCalendar Calendar = binary_heap_calendar<S>>
+template <int Dim, class S = double, EventCalendar Calendar = bucket_calendar<S>>
 class edmd {
  public:
   using system_type = hard_sphere_system<Dim, S>;
@@ -143,6 +189,8 @@ class edmd {
     if (!(p.rescale_every > 0)) detail::throw_invalid("rescale_every is ", p.rescale_every, "; it must be > 0");
     const auto n = static_cast<std::size_t>(sys.size());
     m_p_.resize(n);
+    m_order.resize(n);
+    for (std::size_t i = 0; i < n; ++i) m_order[i] = static_cast<index_type>(i);
     for (auto& q : m_p_) q.v.fill(S(0));
     if (p.draw_velocities) {
       std::array<double, Dim> mean{};
@@ -162,8 +210,9 @@ class edmd {
   /// the velocities. Throws invalid_input on an overlap or a box too small for the cells.
   void load() {
     m_sys.check_and_wrap();
-    for (index_type i = 0; i < m_sys.size(); ++i) {
-      auto& q = m_p_[static_cast<std::size_t>(i)];
+    for (std::size_t p = 0; p < m_p_.size(); ++p) {
+      auto& q = m_p_[p];
+      const index_type i = m_order[p];
       for (int k = 0; k < Dim; ++k) q.r[k] = m_sys.positions()(k, i);
       q.t = 0;
       q.d0 = m_sys.diameter(i);
@@ -192,14 +241,14 @@ class edmd {
   /// Velocities (Dim x N) and their replacement (e.g. reversed, for time reversal). Valid between runs.
   positions_t<Dim, S> velocities() const {
     positions_t<Dim, S> v(Dim, m_sys.size());
-    for (index_type i = 0; i < m_sys.size(); ++i)
-      for (int k = 0; k < Dim; ++k) v(k, i) = m_p_[static_cast<std::size_t>(i)].v[k];
+    for (std::size_t p = 0; p < m_p_.size(); ++p)
+      for (int k = 0; k < Dim; ++k) v(k, m_order[p]) = m_p_[p].v[k];
     return v;
   }
   void set_velocities(const positions_t<Dim, S>& v) {
     if (v.cols() != m_sys.size()) detail::throw_invalid("velocities hold ", v.cols(), " particles, the system ", m_sys.size());
-    for (index_type i = 0; i < m_sys.size(); ++i)
-      for (int k = 0; k < Dim; ++k) m_p_[static_cast<std::size_t>(i)].v[k] = v(k, i);
+    for (std::size_t p = 0; p < m_p_.size(); ++p)
+      for (int k = 0; k < Dim; ++k) m_p_[p].v[k] = v(k, m_order[p]);
     load();
   }
   S kinetic_energy() const noexcept { return kinetic_energy_now(); }
@@ -306,8 +355,9 @@ class edmd {
   /// system and restart the clock there (all local times 0). Called by run().
   void synchronize() {
     rebase();
-    for (index_type i = 0; i < m_sys.size(); ++i) {
-      const auto& q = m_p_[static_cast<std::size_t>(i)];
+    for (std::size_t p = 0; p < m_p_.size(); ++p) {
+      const auto& q = m_p_[p];
+      const index_type i = m_order[p];
       for (int k = 0; k < Dim; ++k) m_sys.positions()(k, i) = q.r[k];
       m_sys.diameters()[static_cast<std::size_t>(i)] = q.d0;
     }
@@ -315,7 +365,8 @@ class edmd {
   }
 
  private:
-  struct particle {
+  /// One cache line per particle (3D doubles): a candidate's data is one load.
+  struct alignas(64) particle {
     std::array<S, Dim> r;  ///< position at local time t
     S t;
     std::array<S, Dim> v;
@@ -384,81 +435,179 @@ class edmd {
       total *= m_nc[k];
     }
     const auto n = m_p_.size();
-    m_head.assign(static_cast<std::size_t>(total), -1);
-    m_next.assign(n, -1);
-    m_prev.assign(n, -1);
+    m_cell_count.assign(static_cast<std::size_t>(total), 0);
+    m_cap = 8;  // grows (doubles) the first time a cell overflows
+    m_cell_ids.assign(static_cast<std::size_t>(total) * m_cap, -1);
+    m_slot.assign(n, 0);
     m_cell.assign(n, 0);
     m_cc.assign(n, {});
     m_count.assign(n, 0);
     m_ev.assign(n, event{});
-    for (std::size_t i = 0; i < n; ++i) {
-      auto& q = m_p_[i];
+    for (auto& q : m_p_) {
       move_to_now(q);
       for (int k = 0; k < Dim; ++k) {
         q.r[k] -= m_l[k] * std::floor(q.r[k] / m_l[k]);
         if (q.r[k] >= m_l[k]) q.r[k] -= m_l[k];
-        m_cc[i][k] = std::min(m_nc[k] - 1, std::max(0, static_cast<int>(q.r[k] / m_w[k])));
       }
+    }
+    sort_by_cell();
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < Dim; ++k) m_cc[i][k] = cell_coordinate(m_p_[i], k);
       insert(static_cast<index_type>(i), flat(m_cc[i]));
     }
+    size_candidates();
     m_cal.reset(static_cast<index_type>(n));
     for (std::size_t i = 0; i < n; ++i) predict_all(static_cast<index_type>(i));
     return m_cells_ok = true;
+  }
+  int cell_coordinate(const particle& q, int k) const noexcept {
+    return std::min(m_nc[k] - 1, std::max(0, static_cast<int>(q.r[k] / m_w[k])));
+  }
+  /// Renumber the particles in the order of their cells (x fastest), so that the candidates
+  /// of a scan, three cells along x at a time, lie next to each other in memory; the system's
+  /// own numbering is kept in m_order (internal -> system index). Only at a cell build (each
+  /// load(), each growth rebuild): a rebuild re-predicts every event anyway.
+  void sort_by_cell() {
+    const std::size_t n = m_p_.size();
+    std::vector<int> cell(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::array<int, Dim> c;
+      for (int k = 0; k < Dim; ++k) c[k] = cell_coordinate(m_p_[i], k);
+      cell[i] = flat(c);
+    }
+    std::vector<std::size_t> start(m_cell_count.size() + 1, 0);
+    for (int c : cell) ++start[static_cast<std::size_t>(c) + 1];
+    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+    std::vector<particle> p(n);
+    std::vector<index_type> order(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t to = start[static_cast<std::size_t>(cell[i])]++;
+      p[to] = m_p_[i];
+      order[to] = m_order[i];
+    }
+    m_p_.swap(p);
+    m_order.swap(order);
   }
   int flat(const std::array<int, Dim>& c) const noexcept {
     int f = c[Dim - 1];
     for (int k = Dim - 2; k >= 0; --k) f = f * m_nc[k] + c[k];
     return f;
   }
-  void insert(index_type i, int c) noexcept {
+  /// Cells are arrays of m_cap particle ids (m_cell_count[c] of them used), so a scan reads
+  /// contiguous ids and issues its particle loads independently (no pointer chase).
+  void insert(index_type i, int c) {
+    const auto sc = static_cast<std::size_t>(c);
+    if (static_cast<std::size_t>(m_cell_count[sc]) == m_cap) grow_cells();
     const auto si = static_cast<std::size_t>(i);
     m_cell[si] = c;
-    m_prev[si] = -1;
-    m_next[si] = m_head[static_cast<std::size_t>(c)];
-    if (m_next[si] >= 0) m_prev[static_cast<std::size_t>(m_next[si])] = i;
-    m_head[static_cast<std::size_t>(c)] = i;
+    m_slot[si] = m_cell_count[sc];
+    m_cell_ids[sc * m_cap + static_cast<std::size_t>(m_cell_count[sc]++)] = i;
   }
   void remove(index_type i) noexcept {
     const auto si = static_cast<std::size_t>(i);
-    if (m_prev[si] >= 0) m_next[static_cast<std::size_t>(m_prev[si])] = m_next[si];
-    else m_head[static_cast<std::size_t>(m_cell[si])] = m_next[si];
-    if (m_next[si] >= 0) m_prev[static_cast<std::size_t>(m_next[si])] = m_prev[si];
+    const auto sc = static_cast<std::size_t>(m_cell[si]);
+    const index_type last = m_cell_ids[sc * m_cap + static_cast<std::size_t>(--m_cell_count[sc])];
+    m_cell_ids[sc * m_cap + static_cast<std::size_t>(m_slot[si])] = last;
+    m_slot[static_cast<std::size_t>(last)] = m_slot[si];
+  }
+  /// A cell is full: every cell gets twice the room (rare: at most log2 of the densest cell).
+  void grow_cells() {
+    const std::size_t cap = 2 * m_cap;
+    std::vector<index_type> ids(m_cell_count.size() * cap, -1);
+    for (std::size_t c = 0; c < m_cell_count.size(); ++c)
+      std::copy_n(m_cell_ids.begin() + static_cast<std::ptrdiff_t>(c * m_cap), m_cell_count[c], ids.begin() + static_cast<std::ptrdiff_t>(c * cap));
+    m_cell_ids.swap(ids);
+    m_cap = cap;
+  }
+  /// The candidate buffers, allocated once (no allocation per event).
+  void size_candidates() {
+    if (!m_candidates.empty()) return;
+    m_candidates.assign(static_cast<std::size_t>(candidate_fields) * candidate_room, S(0));
+    m_candidate_id.assign(candidate_room, -1);
+    m_quadratics.assign(4 * candidate_room, S(0));
   }
 
-  // ---- prediction --------------------------------------------------------------------------
-  /// Earliest collision of i (at now) with the particles of cell c; updates best/partner.
-  void scan_cell(index_type i, int c, S& best, index_type& partner) noexcept {
-    const particle& pi = m_p_[static_cast<std::size_t>(i)];
-    const S f = growth_factor(m_now);
-    const S g = m_scale_rate;
-    for (index_type j = m_head[static_cast<std::size_t>(c)]; j >= 0; j = m_next[static_cast<std::size_t>(j)]) {
+  // Candidates: the particles of the scanned cells, copied field by field into contiguous
+  // columns (positions, velocities, local times, diameters), so that the collision times of all
+  // of them are computed in one branch-free loop the compiler vectorizes. The columns have a
+  // fixed length, so that one base pointer addresses them all; a scan that finds more
+  // candidates than that evaluates them in batches.
+  static constexpr int candidate_fields = 2 * Dim + 2;
+  static constexpr std::size_t candidate_room = 256;
+  const S* column(int f) const noexcept { return m_candidates.data() + static_cast<std::size_t>(f) * candidate_room; }
+
+  /// Ask the memory for the particles of cell c before gathering them: issued for a whole
+  /// neighbourhood first, the cache misses overlap instead of queueing behind the gather loop
+  /// (at N = 32000 the particle loads were half of the run time).
+  void prefetch(int c) const noexcept {
+#if defined(__GNUC__)
+    const auto sc = static_cast<std::size_t>(c);
+    const index_type* ids = m_cell_ids.data() + sc * m_cap;
+    for (int s = 0; s < m_cell_count[sc]; ++s) __builtin_prefetch(m_p_.data() + ids[s]);
+#else
+    (void)c;
+#endif
+  }
+  /// Append the particles of cell c other than i to the candidates (evaluating a full batch
+  /// into best/partner first).
+  void gather(index_type i, int c, S& best, index_type& partner) noexcept {
+    const auto sc = static_cast<std::size_t>(c);
+    const index_type* ids = m_cell_ids.data() + sc * m_cap;
+    const int count = m_cell_count[sc];
+    S* const base = m_candidates.data();
+    std::size_t m = m_n_candidates;
+    for (int s = 0; s < count; ++s) {
+      const index_type j = ids[s];
       if (j == i) continue;
-      const particle& pj = m_p_[static_cast<std::size_t>(j)];
-      const S dtj = m_now - pj.t;
-      S d[Dim], u[Dim];
-      S b = 0;
+      if (m == candidate_room) {
+        m_n_candidates = m;
+        earliest(i, best, partner);
+        m = 0;
+      }
+      const particle& q = m_p_[static_cast<std::size_t>(j)];
+      S* const out = base + m;
       for (int k = 0; k < Dim; ++k) {
-        S dk = pi.r[k] - (pj.r[k] + pj.v[k] * dtj);
-        // |d| <= L here (both positions lie in [0, L] up to round-off): one shift is the image
-        if (dk > S(0.5) * m_l[k]) dk -= m_l[k];
-        else if (dk < S(-0.5) * m_l[k]) dk += m_l[k];
-        d[k] = dk;
-        u[k] = pi.v[k] - pj.v[k];
-        b += dk * u[k];
+        out[static_cast<std::size_t>(k) * candidate_room] = q.r[k];
+        out[static_cast<std::size_t>(Dim + k) * candidate_room] = q.v[k];
       }
-      const S sigma0 = S(0.5) * (pi.d0 + pj.d0);
-      const S sigma = sigma0 * f, a = sigma0 * g;
-      S dr2 = 0, v2 = 0;
-      for (int k = 0; k < Dim; ++k) { dr2 += d[k] * d[k]; v2 += u[k] * u[k]; }
-      const S c2 = dr2 - sigma * sigma;
-      if (c2 < S(0)) {
-        using std::sqrt;
-        m_min_ratio = std::min(m_min_ratio, sqrt(dr2) / sigma);
-      }
-      if (b - sigma * a >= S(0) && v2 >= a * a && c2 > S(0)) continue;  // receding, and growth cannot catch up
-      const S tau = collision_time<S>(b, v2, c2, sigma, a);
-      if (m_now + tau < best) { best = m_now + tau; partner = j; }
+      out[2 * Dim * candidate_room] = q.t;
+      out[(2 * Dim + 1) * candidate_room] = q.d0;
+      m_candidate_id[m++] = j;
     }
+    m_n_candidates = m;
+  }
+  /// Earliest collision of i (at now) with the candidates; updates best/partner (absolute time),
+  /// and the smallest r_ij / D_ij of any overlapping candidate. First pass, vectorized: the
+  /// quadratic of every pair and a lower bound on its time; second pass: the exact time
+  /// (collision_time) only where the bound beats the best so far.
+  void earliest(index_type i, S& best, index_type& partner) noexcept {
+    const particle& pi = m_p_[static_cast<std::size_t>(i)];
+    detail::pair_frame<Dim, S> fr;
+    for (int k = 0; k < Dim; ++k) { fr.r[k] = pi.r[k]; fr.v[k] = pi.v[k]; fr.l[k] = m_l[k]; fr.half[k] = S(0.5) * m_l[k]; }
+    fr.d = pi.d0;
+    fr.f = growth_factor(m_now);
+    fr.g = m_scale_rate;
+    fr.now = m_now;
+    const std::size_t m = m_n_candidates, room = candidate_room;
+    detail::pair_quadratics<Dim, S>(m, room, m_candidates.data(), m_quadratics.data(), fr);
+    const S* d = column(2 * Dim + 1);
+    const S* bs = m_quadratics.data();
+    const S* v2s = bs + room;
+    const S* c2s = v2s + room;
+    const S* bound = c2s + room;
+    for (std::size_t c = 0; c < m; ++c) {
+      if (fr.now + bound[c] < best) {
+        const S sigma0 = S(0.5) * (fr.d + d[c]);
+        const S tau = collision_time<S>(bs[c], v2s[c], c2s[c], sigma0 * fr.f, sigma0 * fr.g);
+        if (fr.now + tau < best) { best = fr.now + tau; partner = m_candidate_id[c]; }
+      }
+      if (c2s[c] < S(0)) {
+        using std::sqrt;
+        const S sigma = S(0.5) * (fr.d + d[c]) * fr.f;
+        m_min_ratio = std::min(m_min_ratio, sqrt(c2s[c] + sigma * sigma) / sigma);
+      }
+    }
+    m_n_candidates = 0;
   }
   S crossing_time(index_type i, int& which) const noexcept {
     const particle& q = m_p_[static_cast<std::size_t>(i)];
@@ -507,7 +656,9 @@ class edmd {
     auto& ev = m_ev[static_cast<std::size_t>(i)];
     S best = std::numeric_limits<S>::infinity();
     index_type partner = -1;
-    for_each_neighbor_cell(i, -1, [&](int c) { scan_cell(i, c, best, partner); });
+    for_each_neighbor_cell(i, -1, [&](int c) { prefetch(c); });
+    for_each_neighbor_cell(i, -1, [&](int c) { gather(i, c, best, partner); });
+    earliest(i, best, partner);
     set_event(i, best, partner);
     ev.t_cross = crossing_time(i, ev.cross);
     m_cal.update(i, std::min(ev.t_coll, ev.t_cross));
@@ -552,7 +703,7 @@ class edmd {
     predict_all(i);
     predict_all(j);
   }
-  void cross(index_type i) noexcept {
+  void cross(index_type i) {
     ++m_stats.cell_crossings;
     auto& q = m_p_[static_cast<std::size_t>(i)];
     auto& ev = m_ev[static_cast<std::size_t>(i)];
@@ -573,7 +724,9 @@ class edmd {
     if (keep) {
       S best = ev.t_coll;
       index_type partner = ev.partner;
-      for_each_neighbor_cell(i, ev.cross, [&](int cell) { scan_cell(i, cell, best, partner); });
+      for_each_neighbor_cell(i, ev.cross, [&](int cell) { prefetch(cell); });
+      for_each_neighbor_cell(i, ev.cross, [&](int cell) { gather(i, cell, best, partner); });
+      earliest(i, best, partner);
       set_event(i, best, partner);
       ev.t_cross = crossing_time(i, ev.cross);
       m_cal.update(i, std::min(ev.t_coll, ev.t_cross));
@@ -619,14 +772,22 @@ class edmd {
   system_type& m_sys;
   edmd_parameters m_p;
   rng m_rng;
-  std::vector<particle> m_p_;
+  std::vector<particle> m_p_;         ///< in cell order (sort_by_cell)
+  std::vector<index_type> m_order;     ///< system index of each internal particle
   std::vector<event> m_ev;
   std::vector<std::uint64_t> m_count;
   std::array<int, Dim> m_nc{};
   std::array<S, Dim> m_w{}, m_l{};
   std::vector<std::array<int, Dim>> m_cc;
   std::vector<int> m_cell;
-  std::vector<index_type> m_head, m_next, m_prev;
+  std::vector<int> m_cell_count;
+  std::vector<index_type> m_cell_ids;  ///< cell c: m_cell_ids[c m_cap ...], m_cell_count[c] used
+  std::vector<int> m_slot;             ///< each particle's place in its cell
+  std::size_t m_cap = 8;
+  std::vector<S> m_candidates;         ///< candidate_fields columns of candidate_room
+  std::vector<index_type> m_candidate_id;
+  std::vector<S> m_quadratics;         ///< b, v2, c2 and the time bound of each candidate (4 columns)
+  std::size_t m_n_candidates = 0;
   Calendar m_cal;
   S m_now = 0;
   S m_scale_rate = 0;

@@ -15,13 +15,14 @@
 namespace jampack {
 
 /// What the EDMD loop asks of a calendar: reset to N particles all at +inf, set the time of one
-/// (`update`), and read the earliest (`top`, `top_time`).
+/// (`update`), and read the earliest (`top`, `top_time`; not const: a calendar may find its
+/// minimum lazily, as bucket_calendar does).
 template <class C>
 concept EventCalendar = requires(C& c, const C& cc, index_type i, typename C::time_type t) {
   c.reset(i);
   c.update(i, t);
-  { cc.top() } -> std::convertible_to<index_type>;
-  { cc.top_time() } -> std::convertible_to<typename C::time_type>;
+  { c.top() } -> std::convertible_to<index_type>;
+  { c.top_time() } -> std::convertible_to<typename C::time_type>;
   { cc.time_of(i) } -> std::convertible_to<typename C::time_type>;
 };
 
