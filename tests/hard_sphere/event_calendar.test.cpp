@@ -1,11 +1,15 @@
 // Event calendars of the EDMD: on random sequences of updates shaped like an event-driven run
 // (pop the earliest, give it a later time, move a few others), top() is the brute-force
-// minimum over all pending times, for the binary heap and for the bucket calendar.
+// minimum over all pending times, for the binary heap and for the bucket calendar; and EDMD
+// runs the same event sequence on either.
 #include <doctest/doctest.h>
 
 #include <jampack/core/random.hpp>
+#include <jampack/dispersity/polydisperse.hpp>
 #include <jampack/hard_sphere/bucket_calendar.hpp>
+#include <jampack/hard_sphere/edmd.hpp>
 #include <jampack/hard_sphere/event_calendar.hpp>
+#include <jampack/hard_sphere/preparation.hpp>
 
 #include <cmath>
 #include <limits>
@@ -127,4 +131,32 @@ TEST_CASE("the bucket calendar re-tunes its bucket width when the time scale of 
   CHECK(cal.valid());
   MESSAGE("bucket width " << width_before << " with leads of 1, " << cal.width() << " with leads of 1e-6");
   CHECK(cal.width() < 1e-4 * width_before);
+}
+
+TEST_CASE("EDMD on the bucket calendar replays the binary heap's run bit for bit (NVE, thermostat, growth)") {
+  // both calendars pop the exact minimum, so unless two events tie exactly the trajectories
+  // are the same to the last bit: positions, velocities, collision and crossing counts
+  auto start = random_hard_spheres<3>(paper_polydisperse<double>(300, 4).diameters(), 0.45, 6);
+  for (int mode = 0; mode < 3; ++mode) {
+    edmd_parameters p;
+    p.seed = 3;
+    if (mode == 1) p.andersen_rate = 0.5;
+    if (mode == 2) p.growth_rate = 1e-3;
+    auto sys_heap = start, sys_bucket = start;
+    edmd<3, double, binary_heap_calendar<>> heap(sys_heap, p);
+    edmd<3, double, bucket_calendar<>> bucket(sys_bucket, p);
+    edmd_stop stop;
+    stop.collisions = 20000;
+    const auto rh = heap.run(stop);
+    const auto rb = bucket.run(stop);
+    CAPTURE(mode);
+    CHECK(rh.status == edmd_status::collisions_reached);
+    CHECK(rb.status == rh.status);
+    CHECK(rb.run.collisions == rh.run.collisions);
+    CHECK(rb.run.cell_crossings == rh.run.cell_crossings);
+    CHECK(rb.run.time == rh.run.time);
+    CHECK(sys_bucket.positions() == sys_heap.positions());
+    CHECK(sys_bucket.diameters() == sys_heap.diameters());
+    CHECK(bucket.velocities() == heap.velocities());
+  }
 }
