@@ -435,9 +435,10 @@ class edmd {
       total *= m_nc[k];
     }
     const auto n = m_p_.size();
-    m_cell_count.assign(static_cast<std::size_t>(total), 0);
-    m_cap = 8;  // grows (doubles) the first time a cell overflows
-    m_cell_ids.assign(static_cast<std::size_t>(total) * m_cap, -1);
+    m_n_cells = static_cast<std::size_t>(total);
+    m_cap = 8;  // a count and 7 ids; grows (doubles) the first time a cell overflows
+    m_cells.assign(m_n_cells * m_cap, -1);
+    for (std::size_t c = 0; c < m_n_cells; ++c) m_cells[c * m_cap] = 0;
     m_slot.assign(n, 0);
     m_cell.assign(n, 0);
     m_cc.assign(n, {});
@@ -475,7 +476,7 @@ class edmd {
       for (int k = 0; k < Dim; ++k) c[k] = cell_coordinate(m_p_[i], k);
       cell[i] = flat(c);
     }
-    std::vector<std::size_t> start(m_cell_count.size() + 1, 0);
+    std::vector<std::size_t> start(m_n_cells + 1, 0);
     for (int c : cell) ++start[static_cast<std::size_t>(c) + 1];
     for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
     std::vector<particle> p(n);
@@ -493,30 +494,33 @@ class edmd {
     for (int k = Dim - 2; k >= 0; --k) f = f * m_nc[k] + c[k];
     return f;
   }
-  /// Cells are arrays of m_cap particle ids (m_cell_count[c] of them used), so a scan reads
-  /// contiguous ids and issues its particle loads independently (no pointer chase).
+  /// Cell c is the block m_cells[c m_cap, (c + 1) m_cap): its count, then that many particle
+  /// ids. A scan reads a cell in one cache line (count and ids together) and issues its
+  /// particle loads independently (no pointer chase, as a linked list would).
+  index_type* cell_block(int c) noexcept { return m_cells.data() + static_cast<std::size_t>(c) * m_cap; }
+  const index_type* cell_block(int c) const noexcept { return m_cells.data() + static_cast<std::size_t>(c) * m_cap; }
   void insert(index_type i, int c) {
-    const auto sc = static_cast<std::size_t>(c);
-    if (static_cast<std::size_t>(m_cell_count[sc]) == m_cap) grow_cells();
+    if (static_cast<std::size_t>(cell_block(c)[0]) + 1 == m_cap) grow_cells();
+    index_type* block = cell_block(c);
     const auto si = static_cast<std::size_t>(i);
     m_cell[si] = c;
-    m_slot[si] = m_cell_count[sc];
-    m_cell_ids[sc * m_cap + static_cast<std::size_t>(m_cell_count[sc]++)] = i;
+    m_slot[si] = block[0];
+    block[1 + block[0]++] = i;
   }
   void remove(index_type i) noexcept {
     const auto si = static_cast<std::size_t>(i);
-    const auto sc = static_cast<std::size_t>(m_cell[si]);
-    const index_type last = m_cell_ids[sc * m_cap + static_cast<std::size_t>(--m_cell_count[sc])];
-    m_cell_ids[sc * m_cap + static_cast<std::size_t>(m_slot[si])] = last;
+    index_type* block = cell_block(m_cell[si]);
+    const index_type last = block[block[0]--];
+    block[1 + m_slot[si]] = last;
     m_slot[static_cast<std::size_t>(last)] = m_slot[si];
   }
   /// A cell is full: every cell gets twice the room (rare: at most log2 of the densest cell).
   void grow_cells() {
     const std::size_t cap = 2 * m_cap;
-    std::vector<index_type> ids(m_cell_count.size() * cap, -1);
-    for (std::size_t c = 0; c < m_cell_count.size(); ++c)
-      std::copy_n(m_cell_ids.begin() + static_cast<std::ptrdiff_t>(c * m_cap), m_cell_count[c], ids.begin() + static_cast<std::ptrdiff_t>(c * cap));
-    m_cell_ids.swap(ids);
+    std::vector<index_type> cells(m_n_cells * cap, -1);
+    for (std::size_t c = 0; c < m_n_cells; ++c)
+      std::copy_n(m_cells.begin() + static_cast<std::ptrdiff_t>(c * m_cap), m_cells[c * m_cap] + 1, cells.begin() + static_cast<std::ptrdiff_t>(c * cap));
+    m_cells.swap(cells);
     m_cap = cap;
   }
   /// The candidate buffers, allocated once (no allocation per event).
@@ -541,9 +545,8 @@ class edmd {
   /// (at N = 32000 the particle loads were half of the run time).
   void prefetch(int c) const noexcept {
 #if defined(__GNUC__)
-    const auto sc = static_cast<std::size_t>(c);
-    const index_type* ids = m_cell_ids.data() + sc * m_cap;
-    for (int s = 0; s < m_cell_count[sc]; ++s) __builtin_prefetch(m_p_.data() + ids[s]);
+    const index_type* block = cell_block(c);
+    for (index_type s = 1; s <= block[0]; ++s) __builtin_prefetch(m_p_.data() + block[s]);
 #else
     (void)c;
 #endif
@@ -551,9 +554,9 @@ class edmd {
   /// Append the particles of cell c other than i to the candidates (evaluating a full batch
   /// into best/partner first).
   void gather(index_type i, int c, S& best, index_type& partner) noexcept {
-    const auto sc = static_cast<std::size_t>(c);
-    const index_type* ids = m_cell_ids.data() + sc * m_cap;
-    const int count = m_cell_count[sc];
+    const index_type* block = cell_block(c);
+    const index_type* ids = block + 1;
+    const index_type count = block[0];
     S* const base = m_candidates.data();
     std::size_t m = m_n_candidates;
     for (int s = 0; s < count; ++s) {
@@ -780,8 +783,8 @@ class edmd {
   std::array<S, Dim> m_w{}, m_l{};
   std::vector<std::array<int, Dim>> m_cc;
   std::vector<int> m_cell;
-  std::vector<int> m_cell_count;
-  std::vector<index_type> m_cell_ids;  ///< cell c: m_cell_ids[c m_cap ...], m_cell_count[c] used
+  std::vector<index_type> m_cells;     ///< cell blocks of m_cap: count, then ids (cell_block)
+  std::size_t m_n_cells = 0;
   std::vector<int> m_slot;             ///< each particle's place in its cell
   std::size_t m_cap = 8;
   std::vector<S> m_candidates;         ///< candidate_fields columns of candidate_room
