@@ -1,5 +1,5 @@
 // EDMD collisions per CPU second against N (monodisperse 3D, phi = 0.40) and against phi
-// (N = 32000), on the default calendar and on the binary heap; swap-MC trial moves per second
+// (N = 10000), on the default calendar and on the binary heap; swap-MC trial moves per second
 // (PD, phi = 0.55). Counters: collisions/s and ns/collision (per CPU second of the timed
 // loop), crossings and stale events per collision; trials/s.
 //
@@ -68,7 +68,7 @@ void against_n(benchmark::internal::Benchmark* b) {
   for (long n : {1000L, 10000L, 32000L, 100000L, 1000000L}) b->Args({n, 40});
 }
 void against_phi(benchmark::internal::Benchmark* b) {
-  for (long phi : {30L, 45L, 50L}) b->Args({32000, phi});
+  for (long phi : {30L, 45L, 50L}) b->Args({10000, phi});
 }
 BENCHMARK_TEMPLATE(BM_edmd, edmd_default)->Apply(against_n)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_TEMPLATE(BM_edmd, edmd_default)->Apply(against_phi)->Unit(benchmark::kMillisecond)->Iterations(3);
@@ -84,7 +84,7 @@ void BM_swap_mc_trials(benchmark::State& state) {
   state.counters["trials/s"] = benchmark::Counter(double(trials), benchmark::Counter::kIsRate);
   state.counters["swap_acceptance"] = mc.statistics().swap_acceptance();
 }
-BENCHMARK(BM_swap_mc_trials)->Arg(4000)->Arg(32000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_swap_mc_trials)->Arg(4000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

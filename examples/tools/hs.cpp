@@ -5,9 +5,14 @@
 //
 //   jampack-hs --dim 3 --sizes pd --N 2000 --phi 0.45 --method hybrid --sweeps 400 --output eq.data
 //   jampack-hs --sizes bd --N 2000 --phi 0.363 --method mc --sweeps 2000 --until-pressure 1000 --output bd.data
+//   jampack-hs --input eq.data --method swap --relaxation --sample-every 10 --fs-output fs.csv
 
 #include "cli.hpp"
 #include "run_options.hpp"
+
+#include <fstream>
+
+#include <jampack/hard_sphere/relaxation.hpp>  // not (yet) in the umbrella header
 
 namespace {
 
@@ -25,6 +30,42 @@ std::vector<double> diameters_for(const std::string& kind, int n, std::uint64_t 
   detail::throw_invalid("--sizes is '", kind, "'; choose mono, bd or pd");
 }
 
+/// --relaxation: F_s(k, t) at the first peak of S(k) until it falls to 1/e (tau_alpha), in the
+/// method's unit and in CPU seconds; no pressure run, no compression.
+template <int Dim>
+int run_relaxation(hard_sphere_system<Dim, double>& sys, const tools::po::variables_map& vm) {
+  relaxation_parameters rp;
+  rp.method = hard_sphere_method_from(vm["method"].as<std::string>());
+  rp.k = vm["k"].as<double>();
+  rp.every = vm["sample-every"].as<double>();
+  rp.max_samples = vm["max-samples"].as<long>();
+  rp.p_swap = vm["p-swap"].as<double>();
+  rp.andersen_rate = vm["andersen-rate"].as<double>();
+  rp.md_time_per_cycle = vm["md-time"].as<double>();
+  rp.seed = vm["seed"].as<std::uint64_t>() + 17;
+  const auto r = measure_relaxation(sys, rp);
+  if (vm.count("fs-output")) {
+    std::ofstream f(vm["fs-output"].as<std::string>());
+    f << "t,fs,cpu_seconds\n";
+    for (std::size_t s = 0; s < r.t.size(); ++s) f << r.t[s] << ',' << r.fs[s] << ',' << r.cpu_seconds[s] << '\n';
+    if (!f) detail::throw_invalid("cannot write ", vm["fs-output"].as<std::string>());
+  }
+  if (vm.count("output")) write_configuration(vm["output"].as<std::string>(), to_record(sys));
+  tools::summary("N", sys.size());
+  tools::summary("method", vm["method"].as<std::string>());
+  tools::summary("phi", sys.packing_fraction());
+  tools::summary("k", r.k);
+  tools::summary("unit", r.unit);
+  tools::summary("samples", r.t.size() - 1);
+  tools::summary("fs_last", r.fs.back());
+  tools::summary("tau_alpha", r.tau);
+  tools::summary("tau_alpha_cpu_seconds", r.tau_cpu_seconds);
+  tools::summary("cpu_seconds", r.cpu_seconds.back());
+  tools::summary("min_gap_ratio", sys.min_gap_ratio());
+  tools::summary("status", r.reached() ? "reached" : "not_reached");
+  return r.reached() ? tools::exit_ok : tools::exit_failed;
+}
+
 template <int Dim>
 int run(const tools::po::variables_map& vm) {
   hard_sphere_system<Dim, double> sys;
@@ -38,6 +79,7 @@ int run(const tools::po::variables_map& vm) {
     if (!(phi > 0 && phi < 1)) detail::throw_invalid("--phi is ", phi, "; it must lie in (0, 1)");
     sys = random_hard_spheres<Dim>(diameters_for(vm["sizes"].as<std::string>(), n, seed), phi, seed);
   }
+  if (vm.count("relaxation")) return run_relaxation(sys, vm);
   const auto method = hard_sphere_method_from(vm["method"].as<std::string>());
   sampling_parameters sp;
   sp.method = method;
@@ -123,6 +165,12 @@ int main(int argc, char** argv) {
         ("until-pressure", po::value<double>(), "afterwards, LS compression until beta P / rho reaches this")
         ("growth-rate", po::value<double>()->default_value(1e-3), "LS growth rate g (dD/dt = g D)")
         ("max-collisions", po::value<long>()->default_value(2000000000L), "collision budget of the compression")
+        ("relaxation", "instead: sample F_s(k, t) until it falls to 1/e and report tau_alpha (edmd, swap, mc, hybrid)")
+        ("k", po::value<double>()->default_value(0.0), "--relaxation: wavenumber (0: first peak of S(k) of the start)")
+        ("sample-every", po::value<double>()->default_value(1.0), "--relaxation: EDMD time, MC sweeps or hybrid cycles between samples")
+        ("max-samples", po::value<long>()->default_value(1000), "--relaxation: give up after this many samples")
+        ("md-time", po::value<double>()->default_value(1.0), "--relaxation with hybrid: EDMD time per cycle (one swap sweep each)")
+        ("fs-output", po::value<std::string>(), "--relaxation: write t, F_s, CPU seconds as CSV")
         ("output", po::value<std::string>(), "write the final configuration (.data LAMMPS, .xyz extended XYZ)");
     po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "jampack-hs: thermal hard spheres (MC, swap MC, EDMD, hybrid)")) return 0;

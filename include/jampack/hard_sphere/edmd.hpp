@@ -11,8 +11,17 @@
 /// D_max wide, at least 4 per axis, so every pair that can touch before either leaves its cell
 /// sits in adjacent cells and the minimum image is the colliding image), Andersen kicks and
 /// cell rebuilds when growing spheres outgrow the cells. One pending event per particle in an
-/// indexed calendar (EventCalendar); an event whose partner collided since it was predicted is
-/// recognised by the partner's collision count and re-predicted.
+/// indexed calendar (EventCalendar; bucket_calendar by default); an event whose partner
+/// collided since it was predicted is recognised by the partner's collision count and
+/// re-predicted.
+///
+/// Cost per event (issue 10's benchmark, docs/performance.md): a prediction scans 3^Dim cells
+/// of about one particle each. The cells are blocks of ids (no linked lists); the particles are
+/// renumbered in cell order at every cell build, one 64-byte record each; a prediction first
+/// prefetches its neighbourhood, then copies it into columns and computes all pair quadratics
+/// and square-root-free lower bounds on the collision times in one vectorized loop; the exact
+/// time (one square root) only for the few pairs whose bound beats the best so far. The event
+/// sequence is the same as a plain scalar scan's.
 ///
 /// Measured on the fly (edmd_statistics): the reduced pressure from the collision virial,
 ///   beta P / rho = P V / (N k T) = 1 + sum_coll r_ij . dp_i / (2 integral K dt),
