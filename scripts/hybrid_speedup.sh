@@ -8,7 +8,8 @@
 #
 # Per phi: random PD start at 0.55 (LS), 100 hybrid cycles, LS growth (rate 1e-3) to phi,
 # 200 hybrid cycles at phi (the measured start, phi_<phi>.data); then jampack-hs --relaxation
-# with each method from that file. EDMD samples every 0.5 time units (Andersen rate 0.1), swap
+# with each method from that file, all at the k of the first peak of S(k) that the EDMD run
+# finds on it (the peak of a small box is noisy, so the methods share one k). EDMD samples every 0.5 time units (Andersen rate 0.1), swap
 # MC every 20 sweeps (p_swap 0.2), the hybrid every 5 cycles of 0.1 EDMD time + 1 swap sweep.
 # Writes out/relaxation.csv (one row per phi and method) and out/fs_<method>_<phi>.csv (F_s(t)).
 set -euo pipefail
@@ -25,13 +26,15 @@ for phi in $phis; do
   start="$out/phi_$phi.data"
   "$hs" --sizes pd --N "$n" --phi 0.55 --seed 1 --method hybrid --sweeps 100 --grow-to "$phi" --growth-rate 1e-3 --output "$out/grown_$phi.data" > /dev/null
   "$hs" --input "$out/grown_$phi.data" --seed 2 --method hybrid --sweeps 200 --output "$start" > /dev/null
+  k=0
   for method in edmd swap hybrid; do
     case $method in
       edmd) args=(--sample-every 0.5 --max-samples 2000) ;;
       swap) args=(--sample-every 20 --max-samples 2000) ;;
       hybrid) args=(--sample-every 5 --md-time 0.1 --max-samples 2000) ;;
     esac
-    res=$("$hs" --input "$start" --seed 3 --method "$method" --relaxation "${args[@]}" --fs-output "$out/fs_${method}_$phi.csv" 2>/dev/null || true)
+    res=$("$hs" --input "$start" --seed 3 --method "$method" --relaxation --k "$k" "${args[@]}" --fs-output "$out/fs_${method}_$phi.csv" 2>/dev/null || true)
+    [ "$method" = edmd ] && k=$(value k <<< "$res")
     echo "$phi,$n,$method,$(value unit <<< "$res"),$(value k <<< "$res"),$(value tau_alpha <<< "$res"),$(value tau_alpha_cpu_seconds <<< "$res"),$(value samples <<< "$res"),$(value fs_last <<< "$res"),$(value status <<< "$res")" | tee -a "$csv"
   done
 done

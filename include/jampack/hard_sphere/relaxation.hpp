@@ -135,6 +135,7 @@ relaxation_result measure_relaxation(hard_sphere_system<Dim, S>& sys, const rela
   hp.mc = mp;
   hp.md_time = p.md_time_per_cycle;
   hp.mc_sweeps = 1;
+  out.k = p.k > 0 ? p.k : first_peak_wavenumber(sys);  // of the start, before any adaptation
   // one driver per method; MC adapts its step before the clock starts
   std::unique_ptr<edmd<Dim, S>> md_driver;
   std::unique_ptr<swap_mc<Dim, S>> mc_driver;
@@ -142,7 +143,6 @@ relaxation_result measure_relaxation(hard_sphere_system<Dim, S>& sys, const rela
   if (md) md_driver = std::make_unique<edmd<Dim, S>>(sys, ep);
   else if (hyb) { hyb_driver = std::make_unique<hybrid<Dim, S>>(sys, hp); hyb_driver->mc().adapt(p.adapt_sweeps); }
   else { mc_driver = std::make_unique<swap_mc<Dim, S>>(sys, mp); mc_driver->adapt(p.adapt_sweeps); }
-  out.k = p.k > 0 ? p.k : first_peak_wavenumber(sys);
   self_scattering<Dim, S> fs(sys, out.k);
   const std::clock_t c0 = std::clock();
   out.t.push_back(0);
