@@ -24,14 +24,25 @@ hard_sphere_system<3> cubic_lattice(int n, double a) {
 
 }  // namespace
 
-TEST_CASE("S(k) of a simple cubic lattice is N at its reciprocal vector and 0 elsewhere; the first peak is found there") {
+TEST_CASE("S(k) of a simple cubic lattice is N at its reciprocal vector and 0 elsewhere; the shell peak is found there") {
   const auto sys = cubic_lattice(6, 1.1);
   for (const auto& [k, s] : structure_factor_axes(sys, 12)) {
     const int n = static_cast<int>(std::lround(k * 6.6 / (2 * std::numbers::pi)));
     if (n % 6 == 0) CHECK(s == doctest::Approx(216.0).epsilon(1e-12));
     else CHECK(std::abs(s) < 1e-20 * 216 + 1e-12);
   }
-  CHECK(first_peak_wavenumber(sys) == doctest::Approx(2 * std::numbers::pi / 1.1).epsilon(1e-14));
+  // shells: the only reciprocal vectors with 4 <= |k| <= 10 of a lattice of spacing 0.8 are
+  // (2 pi / 0.8)(+-1, 0, 0) and permutations; every other vector of their shell has S = 0
+  CHECK(first_peak_wavenumber(cubic_lattice(6, 0.8)) == doctest::Approx(2 * std::numbers::pi / 0.8).epsilon(1e-12));
+}
+
+TEST_CASE("the first peak of S(k) of a dense hard-sphere liquid lies near 2 pi / D") {
+  // phi = 0.50, D = 1: the shell-averaged peak sits at k D ~ 6.5-7.5 (Percus-Yevick: ~6.8-7)
+  const auto sys = random_hard_spheres<3>(std::vector<double>(500, 1.0), 0.50, 2);
+  const double k = first_peak_wavenumber(sys);
+  MESSAGE("first peak at k = " << k);
+  CHECK(k > 6.2);
+  CHECK(k < 7.8);
 }
 
 TEST_CASE("F_s(k, t) of a rigid translation by d along x is (cos(k d) + 2) / 3, also after crossing the wall") {

@@ -4,12 +4,13 @@
 ///   F_s(k, t) = (1 / N) sum_i < cos(k . (r_i(t) - r_i(0))) >,
 /// with k along each axis in turn (the three, or two, estimates averaged), from unwrapped
 /// displacements, at the wavenumber of the first peak of the static structure factor
-///   S(k) = |sum_i exp(i k . r_i)|^2 / N   (k = 2 pi n / L along the axes, n = 1, 2, ...),
+///   S(k) = |sum_i exp(i k . r_i)|^2 / N   (k = 2 pi n / L, n integer, averaged over shells),
 /// and the relaxation time tau_alpha: the first time F_s falls to 1/e (linear interpolation
 /// between samples). measure_relaxation runs one method (EDMD, swap MC or their hybrid) on a
 /// state and samples F_s at fixed steps of its own unit (EDMD time, MC sweeps, hybrid cycles),
 /// with the CPU time at each sample, so that methods compare in their units and in seconds.
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -50,17 +51,47 @@ std::vector<std::pair<double, double>> structure_factor_axes(const hard_sphere_s
   return out;
 }
 
-/// The k of the largest S(k) along the axes between k_min and k_max (the first peak of a
-/// liquid lies near 2 pi / (mean diameter) ~ 7).
+/// The first peak of S(k), averaged over shells: every k = 2 pi n / L (n integer, one of each
+/// pair +-n) with k_min <= |k| <= k_max, grouped by round(|n|); the shell of the largest mean
+/// S wins and its S-weighted mean |k| is returned (for a lattice: exactly its reciprocal
+/// vector). Cost O(N (k_max L / 2 pi)^Dim): meant for the small boxes of relaxation runs.
+/// (The axes alone, three vectors per k, are far too noisy to find a liquid's peak.)
 template <int Dim, class S>
 double first_peak_wavenumber(const hard_sphere_system<Dim, S>& sys, double k_min = 4, double k_max = 10) {
   const double l = double(sys.box().lengths()[0]);
-  const int n_max = static_cast<int>(std::floor(k_max * l / (2 * std::numbers::pi)));
-  double best_k = std::numeric_limits<double>::quiet_NaN(), best_s = -1;
-  for (const auto& [k, s] : structure_factor_axes(sys, n_max))
-    if (k >= k_min && k <= k_max && s > best_s) { best_k = k; best_s = s; }
-  if (!(best_k > 0)) detail::throw_invalid("no wavenumber 2 pi n / L lies in [", k_min, ", ", k_max, "] for L = ", l);
-  return best_k;
+  const double dk = 2 * std::numbers::pi / l;
+  const int n_max = static_cast<int>(std::floor(k_max / dk));
+  std::vector<double> sum_s(static_cast<std::size_t>(n_max) + 2, 0), sum_sk(sum_s.size(), 0), count(sum_s.size(), 0);
+  std::array<int, 3> n{};
+  const int z_max = Dim == 3 ? n_max : 0;
+  for (n[0] = -n_max; n[0] <= n_max; ++n[0])
+    for (n[1] = -n_max; n[1] <= n_max; ++n[1])
+      for (n[2] = 0; n[2] <= z_max; ++n[2]) {
+        // one of each pair +-n: the last nonzero component positive
+        const int last = n[Dim - 1] != 0 ? n[Dim - 1] : (n[1] != 0 ? n[1] : n[0]);
+        if (last <= 0) continue;
+        double n2 = 0;
+        for (int a = 0; a < Dim; ++a) n2 += double(n[a]) * double(n[a]);
+        const double k = dk * std::sqrt(n2);
+        if (k < k_min || k > k_max) continue;
+        double re = 0, im = 0;
+        for (index_type i = 0; i < sys.size(); ++i) {
+          double phase = 0;
+          for (int a = 0; a < Dim; ++a) phase += dk * n[a] * double(sys.positions()(a, i));
+          re += std::cos(phase);
+          im += std::sin(phase);
+        }
+        const double s = (re * re + im * im) / double(sys.size());
+        const auto shell = static_cast<std::size_t>(std::lround(std::sqrt(n2)));
+        sum_s[shell] += s;
+        sum_sk[shell] += s * k;
+        count[shell] += 1;
+      }
+  std::size_t best = 0;
+  for (std::size_t b = 1; b < sum_s.size(); ++b)
+    if (count[b] > 0 && (count[best] == 0 || sum_s[b] / count[b] > sum_s[best] / count[best])) best = b;
+  if (count[best] == 0 || !(sum_s[best] > 0)) detail::throw_invalid("no wavenumber 2 pi |n| / L lies in [", k_min, ", ", k_max, "] for L = ", l);
+  return sum_sk[best] / sum_s[best];
 }
 
 /// F_s(k, t) from a reference configuration; positions are unwrapped by adding, at each
