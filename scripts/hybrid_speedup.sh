@@ -4,7 +4,7 @@
 # (tau_alpha), for plain EDMD, plain swap MC and the hybrid, from the same equilibrated PD state
 # at each phi; in each method's own unit and in CPU seconds.
 #
-#   scripts/hybrid_speedup.sh BIN_DIR [N (500)] [phis ("0.58 0.60 0.62")] [out dir (hybrid-speedup-out)]
+#   scripts/hybrid_speedup.sh BIN_DIR [N (500)] [phis ("0.58 0.62 0.64")] [out dir (hybrid-speedup-out)]
 #
 # Per phi: random PD start at 0.55 (LS), 100 hybrid cycles, LS growth (rate 1e-3) to phi,
 # 200 hybrid cycles at phi (the measured start, phi_<phi>.data); then jampack-hs --relaxation
@@ -15,7 +15,7 @@
 set -euo pipefail
 bin=${1:?usage: hybrid_speedup.sh BIN_DIR [N] [phis] [out]}
 n=${2:-500}
-phis=${3:-0.58 0.60 0.62}
+phis=${3:-0.58 0.62 0.64}
 out=${4:-hybrid-speedup-out}
 hs="$bin/jampack-hs"
 mkdir -p "$out"
