@@ -2,6 +2,7 @@
 /// \file
 /// Protocols: relaxation, AQS shear (uniform, cyclic) in any ensemble, compression, jamming search.
 #include "protocol/aqs_shear.hpp"
+#include "protocol/checkpoint.hpp"
 #include "protocol/compression.hpp"
 #include "protocol/concepts.hpp"
 #include "protocol/hard_sphere_mc.hpp"

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "concepts.hpp"
@@ -48,10 +49,31 @@ class verlet_list {
   long builds() const noexcept { return m_builds; }
   std::size_t pair_count() const noexcept { return m_neighbors.size(); }
   /// Forget the list: the next `prepare` rebuilds (after sizes changed, say).
-  void invalidate() noexcept { m_valid = false; }
+  void invalidate() noexcept {
+    m_valid = false;
+    m_restore.valid = false;
+  }
+
+  /// What a checkpoint keeps of the list: the positions and the box (lengths, strain) of its
+  /// last build. The list is a function of them alone, so a list restored from them is the
+  /// interrupted run's list, its pairs in the same order, and forces sum to the same bits.
+  struct build_record {
+    bool valid = false;  ///< false: never built (or invalidated), nothing to restore
+    positions_t<Dim, Scalar> x;
+    vector_t<Dim, Scalar> lengths = vector_t<Dim, Scalar>::Ones();
+    Scalar strain = 0;
+  };
+  build_record last_build() const { return {m_valid, m_x0, m_build_lengths, m_build_strain}; }
+  /// The next `prepare` first rebuilds the list of `r` (in the box of r's lengths and strain),
+  /// then applies the rebuild rule to the positions it is given, as the interrupted run did.
+  void restore(build_record r) {
+    m_valid = false;
+    m_restore = std::move(r);
+  }
 
   template <class Box, class Range>
   void prepare(const positions_t<Dim, Scalar>& x, const Box& box, const Range& range) {
+    if (m_restore.valid) build_restored<Box>(range);
     if (!m_valid || x.cols() != m_x0.cols() || !still_complete(x, box, range)) build(x, box, range);
   }
 
@@ -72,6 +94,7 @@ class verlet_list {
     static_assert(std::is_same_v<Scalar, double>, "the packed list holds doubles");
     using std::sqrt;
     using measure = typename detail::packed_pairs<Dim>::measure;
+    if (m_restore.valid) build_restored<Box>(range);
     const bool packed_now = m_valid && x.cols() == m_x0.cols() && m_packed_build == m_builds &&
                             m_packed.width() == Width && m_packed.ghosts() == Ghosts && !m_images.overflowed();
     if (packed_now) {
@@ -414,8 +437,17 @@ class verlet_list {
     if (stencil) search_by_stencil<images>(x, box, range);
     else search_by_minimum_image<images>(x, box, range);
     m_x0 = x;
+    m_build_lengths = box.lengths();
+    if constexpr (ShearableBoundary<Box>) m_build_strain = box.strain();
     m_valid = true;
     ++m_builds;
+  }
+
+  template <class Box, class Range>
+  void build_restored(const Range& range) {
+    const build_record r = std::exchange(m_restore, build_record{});
+    if constexpr (ShearableBoundary<Box>) build(r.x, Box(r.lengths, r.strain), range);
+    else build(r.x, Box(r.lengths), range);
   }
 
   Scalar m_skin;
@@ -433,6 +465,9 @@ class verlet_list {
   std::vector<index_type> m_begin;
   std::vector<index_type> m_neighbors;
   positions_t<Dim, Scalar> m_x0;
+  vector_t<Dim, Scalar> m_build_lengths = vector_t<Dim, Scalar>::Ones();  // the box of the build,
+  Scalar m_build_strain = 0;                                            // for last_build()
+  build_record m_restore;                                               // pending restore()
   matrix_t<Dim, Scalar> m_a0 = matrix_t<Dim, Scalar>::Identity();
   matrix_t<Dim, Scalar> m_a0_inv = matrix_t<Dim, Scalar>::Identity();
   // packed form, laid out from the half list on demand (m_packed_build: the build it holds)

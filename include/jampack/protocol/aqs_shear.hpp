@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "../boundary/affine.hpp"
@@ -120,32 +121,68 @@ void append_leg(std::vector<S>& path, S from, S to, double dgamma) {
 
 }  // namespace detail
 
+/// Where a strain path stands between two steps: the strain it started from, the steps done,
+/// (cyclic) the cycle under way and the positions at its start, and the result so far. A
+/// path continued from a copy of it, with the scene, x and neighbor list of that moment
+/// (protocol/checkpoint.hpp), gives the same bits as one that never stopped. A default state is
+/// a path not yet begun.
+template <int Dim, class S>
+struct shear_state {
+  bool started = false;
+  bool done = false;
+  S gamma0 = 0;      ///< the box's strain when the path began
+  long next = 0;     ///< steps of the path (uniform) or of the cycle under way (cyclic) done
+  long step = 0;     ///< steps done in all: the records' counter
+  long cycle = 1;    ///< cyclic: the cycle under way
+  positions_t<Dim, S> cycle_start;  ///< cyclic: x at the start of the cycle under way
+  aqs_result<Dim, S> result;
+};
+
 /// Uniform shear from the current strain gamma_0 to gamma_0 + gamma_max in steps of dgamma (a
 /// shorter last step when gamma_max is not a whole number of steps).
 /// The observer is called as observer(record, scene, x) after every step.
-template <class Scene, class M, class Conv, class E = constant_volume, class Obs = null_observer>
-[[nodiscard]] aqs_result<Scene::dim, typename Scene::scalar_type> aqs_shear(Scene& scene, typename Scene::positions_type& x,
-                                                                           M&& minimizer, const Conv& conv,
-                                                                           const aqs_parameters& p, const E& ensemble = {},
-                                                                           Obs&& observer = {}) {
+///
+/// Resumable form: goes on from `state` (default: from the start) and calls
+/// `at_checkpoint(state)` before every step after the first, between two minimizations (no
+/// minimizer state crosses it), where a caller may save the state or stop by throwing.
+template <class Scene, class M, class Conv, class E, class Obs, class Hook>
+[[nodiscard]] aqs_result<Scene::dim, typename Scene::scalar_type> aqs_shear(Scene& scene, typename Scene::positions_type& x, M&& minimizer,
+                                                              const Conv& conv, const aqs_parameters& p, const E& ensemble,
+                                                              Obs&& observer, shear_state<Scene::dim, typename Scene::scalar_type>& state,
+                                                              Hook&& at_checkpoint) {
   using S = typename Scene::scalar_type;
   detail::shear_arguments<Scene, M, Conv, E>::check();
   static_assert(Observer<std::remove_cvref_t<Obs>, aqs_record<Scene::dim, S>, Scene>,
                 "the observer must be callable as observer(record, scene, x) with an aqs_record");
   detail::check_aqs(p);
-  aqs_result<Scene::dim, S> out;
-  const S gamma0 = scene.box().strain();
+  auto& st = state;
+  if (!st.started) {
+    st.gamma0 = scene.box().strain();
+    st.started = true;
+  }
   std::vector<S> path;
   detail::append_leg(path, S(0), S(p.gamma_max), p.dgamma);
-  for (long k = 1; k <= long(path.size()); ++k) {
-    const S target = gamma0 + path[std::size_t(k - 1)];
-    auto rec = aqs_step(scene, x, minimizer, conv, target, ensemble);
-    rec.step = k;
-    detail::accumulate(out, rec, p.stress_threshold);
+  while (!st.done && st.next < long(path.size())) {
+    if constexpr (!is_null_observer_v<Hook>)
+      if (st.next > 0) at_checkpoint(std::as_const(st));
+    auto rec = aqs_step(scene, x, minimizer, conv, st.gamma0 + path[std::size_t(st.next)], ensemble);
+    rec.step = st.step = ++st.next;
+    detail::accumulate(st.result, rec, p.stress_threshold);
     if constexpr (!is_null_observer_v<Obs>) observer(rec, scene, x);
     if (p.stop_on_failure && !rec.relaxation.converged()) break;
   }
-  return out;
+  st.done = true;
+  return st.result;
+}
+
+/// The uniform path from the start, in one go.
+template <class Scene, class M, class Conv, class E = constant_volume, class Obs = null_observer>
+[[nodiscard]] aqs_result<Scene::dim, typename Scene::scalar_type> aqs_shear(Scene& scene, typename Scene::positions_type& x,
+                                                                           M&& minimizer, const Conv& conv,
+                                                                           const aqs_parameters& p, const E& ensemble = {},
+                                                                           Obs&& observer = {}) {
+  shear_state<Scene::dim, typename Scene::scalar_type> state;
+  return aqs_shear(scene, x, std::forward<M>(minimizer), conv, p, ensemble, std::forward<Obs>(observer), state, null_observer{});
 }
 
 struct cyclic_parameters {
@@ -163,11 +200,13 @@ struct cyclic_parameters {
 /// cycle the configuration is compared with the one at its start (minimum-image displacement
 /// of every particle); the first cycle after which all moved less than return_tolerance is the
 /// absorbing cycle (the state is a limit cycle of period one).
-template <class Scene, class M, class Conv, class E = constant_volume, class Obs = null_observer>
-[[nodiscard]] aqs_result<Scene::dim, typename Scene::scalar_type> cyclic_shear(Scene& scene, typename Scene::positions_type& x,
-                                                                              M&& minimizer, const Conv& conv,
-                                                                              const cyclic_parameters& p,
-                                                                              const E& ensemble = {}, Obs&& observer = {}) {
+///
+/// Resumable form: as aqs_shear's, `at_checkpoint(state)` before every step after the first.
+template <class Scene, class M, class Conv, class E, class Obs, class Hook>
+[[nodiscard]] aqs_result<Scene::dim, typename Scene::scalar_type> cyclic_shear(Scene& scene, typename Scene::positions_type& x, M&& minimizer,
+                                                                 const Conv& conv, const cyclic_parameters& p, const E& ensemble,
+                                                                 Obs&& observer, shear_state<Scene::dim, typename Scene::scalar_type>& state,
+                                                                 Hook&& at_checkpoint) {
   using S = typename Scene::scalar_type;
   detail::shear_arguments<Scene, M, Conv, E>::check();
   static_assert(Observer<std::remove_cvref_t<Obs>, aqs_record<Scene::dim, S>, Scene>,
@@ -175,37 +214,53 @@ template <class Scene, class M, class Conv, class E = constant_volume, class Obs
   using std::sqrt;
   detail::check_aqs({p.dgamma, p.amplitude, p.stress_threshold, p.stop_on_failure});
   if (p.cycles < 0) detail::throw_invalid("cycle count is ", p.cycles, "; it must be >= 0");
-  aqs_result<Scene::dim, S> out;
-  const S gamma0 = scene.box().strain();
   if (!(p.amplitude > 0)) detail::throw_invalid("cyclic amplitude is ", p.amplitude, "; it must be > 0");
+  auto& st = state;
+  auto& out = st.result;
+  if (!st.started) {
+    st.gamma0 = scene.box().strain();
+    st.started = true;
+  }
   // one cycle: 0 -> A -> -A -> 0 in steps of dgamma, each leg landing on its turning point
   std::vector<S> path;
   detail::append_leg(path, S(0), S(p.amplitude), p.dgamma);
   detail::append_leg(path, S(p.amplitude), S(-p.amplitude), p.dgamma);
   detail::append_leg(path, S(-p.amplitude), S(0), p.dgamma);
-  long step = 0;
-  for (long c = 1; c <= p.cycles; ++c) {
-    const typename Scene::positions_type start = x;
+  for (; !st.done && st.cycle <= p.cycles; ++st.cycle, st.next = 0) {
+    if (st.next == 0) st.cycle_start = x;
     bool failed = false;
-    for (const S g : path) {
-      auto rec = aqs_step(scene, x, minimizer, conv, gamma0 + g, ensemble);
-      rec.step = ++step;
+    for (; st.next < long(path.size()); ++st.next) {
+      if constexpr (!is_null_observer_v<Hook>)
+        if (st.step > 0) at_checkpoint(std::as_const(st));
+      auto rec = aqs_step(scene, x, minimizer, conv, st.gamma0 + path[std::size_t(st.next)], ensemble);
+      rec.step = ++st.step;
       detail::accumulate(out, rec, p.stress_threshold);
       if constexpr (!is_null_observer_v<Obs>) observer(rec, scene, x);
       if (p.stop_on_failure && !rec.relaxation.converged()) { failed = true; break; }
     }
     if (failed) break;
-    out.cycles = c;
+    out.cycles = st.cycle;
     S worst2 = 0;
     for (Eigen::Index i = 0; i < x.cols(); ++i)
-      worst2 = std::max(worst2, scene.box().minimum_image((x.col(i) - start.col(i)).eval()).squaredNorm());
+      worst2 = std::max(worst2, scene.box().minimum_image((x.col(i) - st.cycle_start.col(i)).eval()).squaredNorm());
     out.last_cycle_displacement = sqrt(worst2);
     if (out.absorbing_cycle == 0 && out.last_cycle_displacement < S(p.return_tolerance)) {
-      out.absorbing_cycle = c;
+      out.absorbing_cycle = st.cycle;
       if (p.stop_when_absorbed) break;
     }
   }
+  st.done = true;
   return out;
+}
+
+/// The cycles from the start, in one go.
+template <class Scene, class M, class Conv, class E = constant_volume, class Obs = null_observer>
+[[nodiscard]] aqs_result<Scene::dim, typename Scene::scalar_type> cyclic_shear(Scene& scene, typename Scene::positions_type& x,
+                                                                              M&& minimizer, const Conv& conv,
+                                                                              const cyclic_parameters& p,
+                                                                              const E& ensemble = {}, Obs&& observer = {}) {
+  shear_state<Scene::dim, typename Scene::scalar_type> state;
+  return cyclic_shear(scene, x, std::forward<M>(minimizer), conv, p, ensemble, std::forward<Obs>(observer), state, null_observer{});
 }
 
 }  // namespace jampack

@@ -8,8 +8,10 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "../core/error.hpp"
+#include "../core/null_observer.hpp"
 #include "../minimize/result.hpp"
 #include "compression.hpp"
 #include "concepts.hpp"
@@ -104,20 +106,41 @@ inline void check_jamming(const jamming_parameters& p) {
 
 }  // namespace detail
 
+/// Where a jamming search stands between two minimizations: everything it needs to go on, so
+/// that a search continued from a copy of it (with the same scene, x and neighbor list) gives
+/// the same bits as one that never stopped. A default state is a search not yet begun.
+enum class jamming_phase { start, bisect, compress, decompress, done };
+
+template <class S>
+struct jamming_state {
+  jamming_phase phase = jamming_phase::start;
+  S phi = 0;             ///< packing fraction of the last minimization
+  S dphi = 0;            ///< the bisection's step
+  bool jammed = false;   ///< the last classification (compress: E/N above final_compress_energy)
+  bool bracketed = false;
+  S last_unjammed = std::numeric_limits<S>::quiet_NaN(), last_jammed = std::numeric_limits<S>::quiet_NaN();
+  jamming_result<S> result;  ///< the counts and the bracket so far; final once phase is done
+};
+
 /// Jamming-density search from the current configuration. Leaves x at phi_j (unjammed, relaxed).
 /// Jammed means E/N > jammed_energy after minimization. The energy is relaxed at each density
 /// from the previous minimum, so the search follows one basin down to its jamming point.
-template <class Scene, class M, class Conv>
-[[nodiscard]] jamming_result<typename Scene::scalar_type> jamming_search(Scene& scene, typename Scene::positions_type& x,
-                                                           M&& minimizer, const Conv& conv,
-                                                           const jamming_parameters& p = {}) {
+///
+/// Resumable form: the search goes on from `state` (a default state: from the start) and calls
+/// `at_checkpoint(state)` before every minimization after the first, where a caller may save
+/// the state with the scene (protocol/checkpoint.hpp) or stop the run by throwing. No
+/// minimizer state crosses that point: each minimization starts afresh.
+template <class Scene, class M, class Conv, class Hook = null_observer>
+[[nodiscard]] jamming_result<typename Scene::scalar_type> jamming_search(Scene& scene, typename Scene::positions_type& x, M&& minimizer,
+                                                           const Conv& conv, const jamming_parameters& p,
+                                                           jamming_state<typename Scene::scalar_type>& state,
+                                                           Hook&& at_checkpoint = {}) {
   using S = typename Scene::scalar_type;
   detail::relaxation_arguments<Scene, M, Conv, constant_volume>::check();
   detail::check_jamming(p);
-  jamming_result<S> out;
+  auto& st = state;
+  auto& out = st.result;
   const S n = S(particle_count(x));
-  S phi = packing_fraction(scene, x);
-  if (!(phi < S(p.phi_max))) detail::throw_invalid("start packing fraction ", phi, " is not below phi_max ", p.phi_max);
   // relax at phi and classify; false when the budget is spent
   auto relax_at = [&](S target, bool& jammed, S threshold) -> bool {
     if (out.minimizations >= p.max_minimizations) return false;
@@ -132,50 +155,75 @@ template <class Scene, class M, class Conv>
     }
     jammed = rec.relaxation.value / n > S(threshold);
     if (jammed) out.energy_per_particle_jammed = rec.relaxation.value / n;
-    phi = target;
+    st.phi = target;
     return true;
   };
-  bool jammed = false;
-  if (!relax_at(phi, jammed, p.jammed_energy)) return out;
-  S dphi = S(p.dphi_start);
-  bool bracketed = false;
-  S last_unjammed = std::numeric_limits<S>::quiet_NaN(), last_jammed = std::numeric_limits<S>::quiet_NaN();
-  // bisection by alternating sweeps: compress while unjammed, decompress while jammed
-  while (true) {
-    if (jammed) last_jammed = phi; else last_unjammed = phi;
-    if (bracketed && dphi < S(p.dphi_min)) break;
-    const S next = jammed ? phi - dphi : phi + dphi;
-    if (next >= S(p.phi_max) || next <= S(p.phi_min)) return out;
-    const bool was = jammed;
-    if (!relax_at(next, jammed, p.jammed_energy)) return out;
-    if (jammed != was) {
-      bracketed = true;
-      dphi /= 2;
+  auto stop = [&] {  // out of range or out of budget: no_bracket, as the result stands
+    st.phase = jamming_phase::done;
+  };
+  auto finish = [&] {
+    out.phi_j = out.phi_unjammed;
+    out.status = out.failed_minimizations ? jamming_status::minimizer_failed : jamming_status::converged;
+    st.phase = jamming_phase::done;
+  };
+  if (st.phase == jamming_phase::start) {
+    st.phi = packing_fraction(scene, x);
+    if (!(st.phi < S(p.phi_max))) detail::throw_invalid("start packing fraction ", st.phi, " is not below phi_max ", p.phi_max);
+    if (!relax_at(st.phi, st.jammed, S(p.jammed_energy))) return stop(), out;
+    st.dphi = S(p.dphi_start);
+    st.phase = jamming_phase::bisect;
+  }
+  while (st.phase != jamming_phase::done) {
+    if constexpr (!is_null_observer_v<Hook>) at_checkpoint(std::as_const(st));
+    if (st.phase == jamming_phase::bisect) {
+      // bisection by alternating sweeps: compress while unjammed, decompress while jammed
+      if (st.jammed) st.last_jammed = st.phi; else st.last_unjammed = st.phi;
+      if (st.bracketed && st.dphi < S(p.dphi_min)) {
+        out.phi_unjammed = st.last_unjammed;
+        out.phi_jammed = st.last_jammed;
+        if (!p.final_cycle) {
+          finish();
+        } else {  // final cycle: compress in coarse steps until clearly jammed
+          st.jammed = false;
+          st.phase = jamming_phase::compress;
+        }
+        continue;
+      }
+      const S next = st.jammed ? st.phi - st.dphi : st.phi + st.dphi;
+      if (next >= S(p.phi_max) || next <= S(p.phi_min)) { stop(); break; }
+      const bool was = st.jammed;
+      if (!relax_at(next, st.jammed, S(p.jammed_energy))) { stop(); break; }
+      if (st.jammed != was) {
+        st.bracketed = true;
+        st.dphi /= 2;
+      }
+    } else if (st.phase == jamming_phase::compress) {
+      const S next = st.phi + S(p.final_compress_step);
+      if (next >= S(p.phi_max)) { stop(); break; }
+      if (!relax_at(next, st.jammed, S(p.final_compress_energy))) { stop(); break; }
+      if (st.jammed) st.phase = jamming_phase::decompress;  // then decompress finely until unjammed
+    } else {
+      const S next = st.phi - S(p.final_decompress_step);
+      if (next <= S(p.phi_min)) { stop(); break; }
+      const S before = st.phi;
+      if (!relax_at(next, st.jammed, S(p.jammed_energy))) { stop(); break; }
+      if (st.jammed) out.phi_jammed = st.phi; else out.phi_jammed = before;
+      if (!st.jammed) {
+        out.phi_unjammed = st.phi;
+        finish();
+      }
     }
   }
-  out.phi_unjammed = last_unjammed;
-  out.phi_jammed = last_jammed;
-  if (p.final_cycle) {
-    // compress in coarse steps until clearly jammed, then decompress finely until unjammed
-    bool deep = false;
-    while (!deep) {
-      const S next = phi + S(p.final_compress_step);
-      if (next >= S(p.phi_max)) return out;
-      if (!relax_at(next, deep, p.final_compress_energy)) return out;
-    }
-    jammed = true;
-    while (jammed) {
-      const S next = phi - S(p.final_decompress_step);
-      if (next <= S(p.phi_min)) return out;
-      const S before = phi;
-      if (!relax_at(next, jammed, p.jammed_energy)) return out;
-      if (jammed) out.phi_jammed = phi; else out.phi_jammed = before;
-    }
-    out.phi_unjammed = phi;
-  }
-  out.phi_j = out.phi_unjammed;
-  out.status = out.failed_minimizations ? jamming_status::minimizer_failed : jamming_status::converged;
   return out;
+}
+
+/// The search from the start, in one go.
+template <class Scene, class M, class Conv>
+[[nodiscard]] jamming_result<typename Scene::scalar_type> jamming_search(Scene& scene, typename Scene::positions_type& x,
+                                                                         M&& minimizer, const Conv& conv,
+                                                                         const jamming_parameters& p = {}) {
+  jamming_state<typename Scene::scalar_type> state;
+  return jamming_search(scene, x, std::forward<M>(minimizer), conv, p, state);
 }
 
 }  // namespace jampack

@@ -95,36 +95,72 @@ struct annealing_result {
   jamming_result<S> jamming;  ///< the search for phi_j from the annealed packing
 };
 
+/// Where a mechanical annealing stands: its stage, the cyclic shear's and the search's own
+/// states, and the result so far. The compression stage is not resumable inside: a run resumed
+/// from a checkpoint taken before it compresses again from there (the same bits). A default
+/// state is an annealing not yet begun.
+enum class annealing_stage { compress, cycle, search, done };
+
+template <int Dim, class S>
+struct annealing_state {
+  annealing_stage stage = annealing_stage::compress;
+  shear_state<Dim, S> shear;
+  jamming_state<S> search;
+  annealing_result<S> result;
+};
+
 /// Mechanical annealing (Das, Vinutha, Sastry, PNAS 2020), first half: compress a packing from
 /// its phi_J to phi in small steps and shear it cyclically 0 -> A -> 0 -> -A -> 0 until the
 /// absorbing state (or max_cycles). Leaves x annealed at phi (unjammed if it worked).
-template <class Scene, class M, class Conv>
-[[nodiscard]] annealing_result<typename Scene::scalar_type> anneal_by_cyclic_shear(Scene& scene, typename Scene::positions_type& x,
-                                                                    M&& minimizer, const Conv& conv,
-                                                                    const annealing_parameters& p) {
+///
+/// Resumable form: goes on from `state` and calls `at_checkpoint(state)` between the
+/// minimizations of the cyclic shear; stops at stage `search`.
+template <class Scene, class M, class Conv, class Hook = null_observer>
+[[nodiscard]] annealing_result<typename Scene::scalar_type> anneal_by_cyclic_shear(Scene& scene, typename Scene::positions_type& x, M&& minimizer,
+                                                                     const Conv& conv, const annealing_parameters& p,
+                                                                     annealing_state<Scene::dim, typename Scene::scalar_type>& state,
+                                                                     Hook&& at_checkpoint = {}) {
   using S = typename Scene::scalar_type;
   detail::relaxation_arguments<Scene, M, Conv, constant_volume>::check();
-  annealing_result<S> out;
-  const S phi0 = packing_fraction(scene, x);
-  if (!(S(p.phi) > phi0)) detail::throw_invalid("annealing density ", p.phi, " is not above the start ", phi0);
-  for (const auto& rec : isotropic_compression(scene, x, minimizer, conv, S(p.phi), p.compress_step)) {
-    out.force_evaluations += rec.relaxation.force_evaluations;
-    out.fallbacks += rec.relaxation.fallbacks;
+  auto& out = state.result;
+  if (state.stage == annealing_stage::compress) {
+    const S phi0 = packing_fraction(scene, x);
+    if (!(S(p.phi) > phi0)) detail::throw_invalid("annealing density ", p.phi, " is not above the start ", phi0);
+    for (const auto& rec : isotropic_compression(scene, x, minimizer, conv, S(p.phi), p.compress_step)) {
+      out.force_evaluations += rec.relaxation.force_evaluations;
+      out.fallbacks += rec.relaxation.fallbacks;
+    }
+    state.stage = annealing_stage::cycle;
   }
-  cyclic_parameters cp;
-  cp.dgamma = p.dgamma;
-  cp.amplitude = p.amplitude;
-  cp.cycles = p.max_cycles;
-  cp.return_tolerance = p.return_tolerance;
-  cp.stop_when_absorbed = true;
-  const auto cyc = cyclic_shear(scene, x, minimizer, conv, cp);
-  out.cycles = cyc.cycles;
-  out.absorbing_cycle = cyc.absorbing_cycle;
-  out.force_evaluations += cyc.force_evaluations;
-  out.fallbacks += cyc.fallbacks;
-  out.energy_per_particle = cyc.last.observed.energy_per_particle;
-  out.unjammed = out.energy_per_particle < S(p.unjammed_energy);
+  if (state.stage == annealing_stage::cycle) {
+    cyclic_parameters cp;
+    cp.dgamma = p.dgamma;
+    cp.amplitude = p.amplitude;
+    cp.cycles = p.max_cycles;
+    cp.return_tolerance = p.return_tolerance;
+    cp.stop_when_absorbed = true;
+    auto hook = [&](const auto&) {
+      if constexpr (!is_null_observer_v<Hook>) at_checkpoint(std::as_const(state));
+    };
+    const auto cyc = cyclic_shear(scene, x, minimizer, conv, cp, constant_volume{}, null_observer{}, state.shear, hook);
+    out.cycles = cyc.cycles;
+    out.absorbing_cycle = cyc.absorbing_cycle;
+    out.force_evaluations += cyc.force_evaluations;
+    out.fallbacks += cyc.fallbacks;
+    out.energy_per_particle = cyc.last.observed.energy_per_particle;
+    out.unjammed = out.energy_per_particle < S(p.unjammed_energy);
+    state.stage = annealing_stage::search;
+  }
   return out;
+}
+
+/// The first half from the start, in one go.
+template <class Scene, class M, class Conv>
+[[nodiscard]] annealing_result<typename Scene::scalar_type> anneal_by_cyclic_shear(Scene& scene, typename Scene::positions_type& x,
+                                                                                   M&& minimizer, const Conv& conv,
+                                                                                   const annealing_parameters& p) {
+  annealing_state<Scene::dim, typename Scene::scalar_type> state;
+  return anneal_by_cyclic_shear(scene, x, std::forward<M>(minimizer), conv, p, state);
 }
 
 /// The summary of an annealing as key/value pairs, emit(key, value): phi_j of the annealed
@@ -143,14 +179,36 @@ void summarize(const annealing_result<S>& r, const std::string& prefix, Emit&& e
 /// Mechanical annealing, whole: anneal_by_cyclic_shear, then the jamming search for the
 /// jamming density phi_j of the annealed packing. Leaves x at phi_j. `on_annealed(scene, x,
 /// result)` sees the annealed packing at phi before the search moves it (to write it, say).
+///
+/// Resumable form: goes on from `state`, `at_checkpoint(state)` between minimizations of the
+/// cyclic shear and of the search; on_annealed is called when the cycles end, so not again by a
+/// run resumed in the search.
+template <class Scene, class M, class Conv, class Hook, class Checkpoint>
+[[nodiscard]] annealing_result<typename Scene::scalar_type> mechanical_annealing(Scene& scene, typename Scene::positions_type& x, M&& minimizer,
+                                                                   const Conv& conv, const annealing_parameters& p, Hook&& on_annealed,
+                                                                   annealing_state<Scene::dim, typename Scene::scalar_type>& state,
+                                                                   Checkpoint&& at_checkpoint) {
+  if (state.stage == annealing_stage::compress || state.stage == annealing_stage::cycle) {
+    (void)anneal_by_cyclic_shear(scene, x, minimizer, conv, p, state, at_checkpoint);
+    if constexpr (!is_null_observer_v<Hook>) on_annealed(std::as_const(scene), std::as_const(x), std::as_const(state.result));
+  }
+  if (state.stage == annealing_stage::search) {
+    auto hook = [&](const auto&) {
+      if constexpr (!is_null_observer_v<Checkpoint>) at_checkpoint(std::as_const(state));
+    };
+    state.result.jamming = jamming_search(scene, x, minimizer, conv, p.search, state.search, hook);
+    state.stage = annealing_stage::done;
+  }
+  return state.result;
+}
+
+/// The annealing from the start, in one go.
 template <class Scene, class M, class Conv, class Hook = null_observer>
 [[nodiscard]] annealing_result<typename Scene::scalar_type> mechanical_annealing(Scene& scene, typename Scene::positions_type& x,
                                                                   M&& minimizer, const Conv& conv,
                                                                   const annealing_parameters& p, Hook&& on_annealed = {}) {
-  auto out = anneal_by_cyclic_shear(scene, x, minimizer, conv, p);
-  if constexpr (!is_null_observer_v<Hook>) on_annealed(std::as_const(scene), std::as_const(x), std::as_const(out));
-  out.jamming = jamming_search(scene, x, minimizer, conv, p.search);
-  return out;
+  annealing_state<Scene::dim, typename Scene::scalar_type> state;
+  return mechanical_annealing(scene, x, std::forward<M>(minimizer), conv, p, std::forward<Hook>(on_annealed), state, null_observer{});
 }
 
 }  // namespace jampack
