@@ -6,77 +6,74 @@
 //   jampack-jam --N 500 --samples 4 --anneal-phi 0.655 --anneal-amplitude 0.07
 //   jampack-jam --N 500 --samples 4 --eos-to 0.70 --csv eos.csv
 
-#include "run_options.hpp"
-
-#include <optional>
+#include "jam_sample.hpp"
 
 namespace {
 
 using namespace jampack;
-
-template <class S>
-struct sample_result {
-  jamming_result<S> search;
-  std::optional<annealing_result<S>> anneal;  // with --anneal-phi: cycles and the search for phi_j
-  double mc_acceptance = NAN;
-  long force_evals = 0;
-  std::string status = "converged";
-  std::ostringstream eos_rows;
-};
+using tools::sample_stage;
 
 template <int Dim, class S, class Pot>
-sample_result<S> run_sample(const tools::po::variables_map& vm, int k) {
-  sample_result<S> out;
+tools::sample_result<Dim, S> run_sample(const tools::po::variables_map& vm, int k) {
+  if (tools::interrupt_requested()) throw tools::interrupted();  // a sample not begun when the signal came
+  tools::sample_result<Dim, S> out;
   const auto record = tools::start_record<S>(vm, k);
+  auto header = tools::run_header<Dim, S>(vm, "jampack-jam", "jamming_search", record);
+  header.emplace_back("sample", std::to_string(k));
+  tools::run_checkpoint checkpoint(vm, header, k, vm["samples"].as<int>());
   const jamming_parameters jp = tools::jamming_parameters_from(vm);
   const auto conv = tools::convergence_from(vm);
   tools::with_start_scene<Dim, S, Pot>(vm, record, [&](auto& scene, auto& x) {
     return tools::with_minimizer(vm, [&](auto& minimizer) {
-      if (vm["prepare"].as<std::string>() == "hard-spheres") {
+      auto save = [&](jampack::checkpoint& cp) { tools::save_sample(cp, out, scene, x); };
+      auto hook = [&](const auto&) { checkpoint.step(save); };
+      if (const auto cp = checkpoint.resume()) {
+        tools::load_sample(*cp, out, scene, x);
+      } else if (vm["prepare"].as<std::string>() == "hard-spheres") {  // not resumable inside
         const auto r = prepare_at_jamming(scene, x, minimizer, conv, tools::preparation_parameters_from(vm, jp),
                                           vm["seed"].as<std::uint64_t>() + std::uint64_t(k));
         out.mc_acceptance = r.mc.acceptance();
-        out.search = r.jamming;
-      } else {
-        if (!vm.count("input")) (void)rapid_quench(scene, x, minimizer, conv, S(vm["phi"].as<double>()));
-        out.search = jamming_search(scene, x, minimizer, conv, jp);
+        out.search.result = r.jamming;
+        out.search.phase = jamming_phase::done;
+      } else if (!vm.count("input")) {
+        (void)rapid_quench(scene, x, minimizer, conv, S(vm["phi"].as<double>()));
       }
-      out.force_evals = out.search.force_evaluations;
-      out.status = to_string(out.search.status);
-      if (out.search.status == jamming_status::converged && vm.count("anneal-phi")) {
-        const annealing_parameters ap = tools::annealing_parameters_from(vm, jp);
-        if (!(ap.phi > double(out.search.phi_j))) return out.status = "anneal_phi_below_phi_J", 0;
+      if (out.stage == sample_stage::search) {
+        (void)jamming_search(scene, x, minimizer, conv, jp, out.search, hook);
+        out.force_evals = out.jamming().force_evaluations;
+        out.status = to_string(out.jamming().status);
+        const bool anneal = out.jamming().status == jamming_status::converged && vm.count("anneal-phi");
+        if (anneal && !(vm["anneal-phi"].as<double>() > double(out.jamming().phi_j))) out.status = "anneal_phi_below_phi_J";
+        out.stage = out.status == "anneal_phi_below_phi_J" ? sample_stage::done : anneal ? sample_stage::anneal : sample_stage::eos;
+      }
+      if (out.stage == sample_stage::anneal) {
         auto write_annealed = [&](const auto& sc, const auto& y, const auto&) {
-          if (vm.count("output-annealed")) tools::write_output(sample_path(vm["output-annealed"].as<std::string>(), k, vm["samples"].as<int>()), sc, y);
+          if (vm.count("output-annealed")) tools::write_output(tools::sample_file(vm, "output-annealed", k), sc, y);
         };
-        const auto& a = *(out.anneal = mechanical_annealing(scene, x, minimizer, conv, ap, write_annealed));
+        const auto& a = *(out.anneal = mechanical_annealing(scene, x, minimizer, conv, tools::annealing_parameters_from(vm, jp),
+                                                            write_annealed, out.annealing, hook));
         out.force_evals += a.force_evaluations + a.jamming.force_evaluations;
         if (a.jamming.status != jamming_status::converged) out.status = to_string(a.jamming.status);
+        out.stage = sample_stage::eos;
       }
-      if (vm.count("eos-to") && out.status == "converged") {
+      if (out.stage == sample_stage::eos && vm.count("eos-to") && out.status == "converged") {  // not resumable inside
         const S phi_start = packing_fraction(scene, x);
+        std::ostringstream rows;
         for (const auto& r : isotropic_compression(scene, x, minimizer, conv, S(vm["eos-to"].as<double>()), vm["eos-step"].as<double>())) {
           out.force_evals += r.relaxation.force_evaluations;
-          write_eos_csv_row(out.eos_rows, k, r, phi_start);
+          write_eos_csv_row(rows, k, r, phi_start);
           if (!r.relaxation.converged()) out.status = "eos_not_converged";
         }
+        out.eos_rows = rows.str();
       }
-      if (vm.count("output")) tools::write_output(sample_path(vm["output"].as<std::string>(), k, vm["samples"].as<int>()), scene, x);
+      out.stage = sample_stage::done;
+      checkpoint.write(save);  // a resume from it only writes the outputs again
+      if (vm.count("output") && out.status != "anneal_phi_below_phi_J")
+        tools::write_output(tools::sample_file(vm, "output", k), scene, x);
       return 0;
     });
   });
   return out;
-}
-
-template <class S>
-void sample_summary(const sample_result<S>& r, double wall_s, int k) {
-  const std::string p = "sample_" + std::to_string(k) + "_";
-  auto emit = [](const std::string& key, const auto& v) { tools::summary(key, v); };
-  summarize(r.search, p, emit);
-  if (!std::isnan(r.mc_acceptance)) tools::summary(p + "mc_acceptance", r.mc_acceptance);
-  if (r.anneal) summarize(*r.anneal, p, emit);
-  tools::summary(p + "wall_s", wall_s);
-  tools::summary(p + "status", r.status);
 }
 
 template <int Dim, class S, class Pot>
@@ -85,15 +82,16 @@ int jam(const tools::po::variables_map& vm) {
   tools::progress_line clock;
   auto done = [&, quiet = vm["quiet"].as<bool>()](int k, const auto& r, int finished) {
     if (!quiet) std::fprintf(stderr, "[jampack-jam %.0fs] sample %d done (%d/%d): phi_J %.8f %s\n", clock.elapsed(), k, finished, samples,
-                 double(r.value.search.phi_j), r.ok() ? r.value.status.c_str() : "error");
+                 double(r.value.jamming().phi_j), r.ok() ? r.value.status.c_str() : "error");
   };
   const auto results = run_samples(samples, threads, [&](int k) { return run_sample<Dim, S, Pot>(vm, k); }, done);
+  if (tools::interrupted_any(results)) return tools::interrupted_summary(results);  // those under way wrote their checkpoints
   for (const auto& r : results)
     if (!r.ok()) detail::throw_invalid(r.error);
   if (vm.count("csv") && vm.count("eos-to")) {
     atomic_file csv(vm["csv"].as<std::string>());
     write_eos_csv_header(csv.stream());
-    for (const auto& r : results) csv.stream() << r.value.eos_rows.str();
+    for (const auto& r : results) csv.stream() << r.value.eos_rows;
     csv.commit();
   }
   std::vector<double> phis, annealed;
@@ -101,11 +99,11 @@ int jam(const tools::po::variables_map& vm) {
   bool all_ok = true;
   for (int k = 0; k < samples; ++k) {
     const auto& r = results[std::size_t(k)].value;
-    sample_summary(r, results[std::size_t(k)].wall_s, k);
-    if (!std::isnan(double(r.search.phi_j))) phis.push_back(double(r.search.phi_j));
+    tools::sample_summary(r, results[std::size_t(k)].wall_s, k);
+    if (!std::isnan(double(r.jamming().phi_j))) phis.push_back(double(r.jamming().phi_j));
     if (r.anneal) annealed.push_back(double(r.anneal->jamming.phi_j));
     evals += r.force_evals;
-    mins += r.search.minimizations + (r.anneal ? r.anneal->jamming.minimizations : 0);
+    mins += r.jamming().minimizations + (r.anneal ? r.anneal->jamming.minimizations : 0);
     all_ok = all_ok && r.status == "converged";
   }
   tools::summary("N", vm.count("input") ? std::string("from input") : std::to_string(vm["N"].as<int>()));
@@ -137,11 +135,13 @@ int main(int argc, char** argv) {
         ("csv", tools::po::value<std::string>(), "equation of state, one row a compression step")
         ("output", tools::po::value<std::string>(), "final configuration(s); _k inserted per sample when --samples > 1");
     tools::add_preparation_options(desc);
+    tools::add_checkpoint_options(desc);
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "jampack-jam: jamming densities")) return 0;
     tools::require<int>(vm, "samples", [](int s) { return s >= 1; }, "it must be >= 1");
     tools::require<double>(vm, "dphi-min", [](double d) { return d > 0; }, "it must be > 0");
     tools::check_start_and_minimizer(vm);
+    tools::check_checkpoint_options(vm);
     tools::require<double>(vm, "eos-to", tools::in_unit_interval, "it must lie in (0, 1)");
     tools::require_name(vm, "prepare", [](const std::string& p) { return p == "random" || p == "hard-spheres"; }, "random or hard-spheres");
     return tools::dispatch(tools::start_dimension(vm), vm["precision"].as<std::string>(), vm["potential"].as<std::string>(),

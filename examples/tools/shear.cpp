@@ -11,7 +11,7 @@
 // summary lines at the end; exit 1 when any relaxation failed to converge (after writing
 // everything it had), 2 on bad input.
 
-#include "run_options.hpp"
+#include "checkpointing.hpp"
 
 #include <memory>
 
@@ -26,15 +26,41 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
   return tools::with_start_scene<Dim, S, Pot>(vm, record, [&](auto& scene, auto& x) {
     const auto conv = tools::convergence_from(vm);  // the ensemble adds its pressure criterion
     const double amplitude = vm.count("cyclic-amplitude") ? vm["cyclic-amplitude"].as<double>() : 0.0;
-    std::unique_ptr<atomic_file> csv;
-    if (vm.count("csv")) write_csv_header<Dim>((csv = std::make_unique<atomic_file>(vm["csv"].as<std::string>()))->stream());
+    std::unique_ptr<atomic_file> csv;  // opened now (a bad path fails before any work), filled at the end
+    if (vm.count("csv")) csv = std::make_unique<atomic_file>(vm["csv"].as<std::string>());
+    std::ostringstream header;
+    write_csv_header<Dim>(header);
+    std::string rows = header.str();
+    auto add_row = [&](const aqs_record<Dim, S>& r, double t) {
+      std::ostringstream row;
+      write_csv_row(row, r, t);
+      rows += row.str();
+    };
     tools::progress_line progress(vm["quiet"].as<bool>() ? INFINITY : 5);
     strain_series series;
+    relax_record<Dim, S> first;
+    shear_state<Dim, S> state;
+    tools::run_checkpoint checkpoint(vm, tools::run_header<Dim, S>(vm, "jampack-shear", amplitude > 0 ? "aqs_cyclic" : "aqs_uniform", record));
+    auto save = [&](jampack::checkpoint& cp) {
+      save_scene(cp, "scene", scene, x);
+      save_state(cp, "first", first);
+      save_state(cp, "shear", state);
+      save_state(cp, "series", series);
+      cp.put("csv", rows);
+    };
     return tools::with_minimizer(vm, [&](auto& minimizer) {
-      const auto first = relax(scene, x, minimizer, conv, ensemble);
-      if (csv) write_csv_row(csv->stream(), first, progress.elapsed());
+      if (const auto cp = checkpoint.resume()) {
+        load_scene(*cp, "scene", scene, x);
+        load_state(*cp, "first", first);
+        load_state(*cp, "shear", state);
+        load_state(*cp, "series", series);
+        rows = cp->raw("csv");
+      } else {
+        first = relax(scene, x, minimizer, conv, ensemble);
+        add_row(first, progress.elapsed());
+      }
       auto observer = [&](const aqs_record<Dim, S>& r, const auto&, const auto&) {
-        if (csv) write_csv_row(csv->stream(), r, progress.elapsed());
+        add_row(r, progress.elapsed());
         series.add(r);
         progress.maybe([&](double t) {
           std::fprintf(stderr, "[jampack-shear %.0fs] step %ld gamma %.6g sigma %.4g P %.4g Z_NR %.3f evals %ld %s\n", t,
@@ -42,21 +68,28 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
                        r.observed.contacts.z_nr, r.relaxation.force_evaluations, to_string(r.relaxation.status));
         });
       };
-      aqs_result<Dim, S> out;
-      if (first.relaxation.converged() && amplitude > 0) {
-        const cyclic_parameters p{vm["dgamma"].as<double>(), amplitude, vm["cycles"].as<long>(), vm["return-tolerance"].as<double>(),
-                                  vm["stop-when-absorbed"].as<bool>(), true, vm["stress-threshold"].as<double>()};
-        out = cyclic_shear(scene, x, minimizer, conv, p, ensemble, observer);
-      } else if (first.relaxation.converged()) {
-        const aqs_parameters p{vm["dgamma"].as<double>(), vm["gamma-max"].as<double>(), vm["stress-threshold"].as<double>()};
-        out = aqs_shear(scene, x, minimizer, conv, p, ensemble, observer);
-      }
+      auto hook = [&](const auto&) { checkpoint.step(save); };
+      const bool interrupted = tools::run_interruptible([&] {
+        if (first.relaxation.converged() && amplitude > 0) {
+          const cyclic_parameters p{vm["dgamma"].as<double>(), amplitude, vm["cycles"].as<long>(), vm["return-tolerance"].as<double>(),
+                                    vm["stop-when-absorbed"].as<bool>(), true, vm["stress-threshold"].as<double>()};
+          (void)cyclic_shear(scene, x, minimizer, conv, p, ensemble, observer, state, hook);
+        } else if (first.relaxation.converged()) {
+          const aqs_parameters p{vm["dgamma"].as<double>(), vm["gamma-max"].as<double>(), vm["stress-threshold"].as<double>()};
+          (void)aqs_shear(scene, x, minimizer, conv, p, ensemble, observer, state, hook);
+        }
+        checkpoint.write(save);  // the finished run: a resume from it has nothing left to do
+      });
+      aqs_result<Dim, S> out = state.result;
       if (out.steps == 0) out.last = first;
       out.force_evaluations += first.relaxation.force_evaluations;
       out.max_force = std::max(out.max_force, first.relaxation.max_force);
       if (!first.relaxation.converged()) out.status = first.relaxation.status;
-      if (csv) csv->commit();
-      if (vm.count("output")) tools::write_output(vm["output"].as<std::string>(), scene, x);
+      if (csv && !interrupted) {
+        csv->stream() << rows;
+        csv->commit();
+      }
+      if (vm.count("output") && !interrupted) tools::write_output(vm["output"].as<std::string>(), scene, x);
       const auto& s = out.last.observed;
       tools::summary("N", particle_count(x));
       tools::summary("minimizer", minimizer.name());
@@ -81,8 +114,9 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
       if (out.fallbacks + first.relaxation.fallbacks) tools::summary("fallbacks", out.fallbacks + first.relaxation.fallbacks);
       tools::summary("max_force", out.max_force);
       tools::summary("wall_s", progress.elapsed());
-      tools::summary("status", to_string(out.status));
-      return out.status == minimize_status::converged ? tools::exit_ok : tools::exit_failed;
+      tools::summary("status", interrupted ? "interrupted" : to_string(out.status));
+      if (interrupted) return tools::exit_interrupted;
+      return int(out.status == minimize_status::converged ? tools::exit_ok : tools::exit_failed);
     });
   });
 }
@@ -109,6 +143,7 @@ int main(int argc, char** argv) {
         ("steady-from", tools::po::value<double>(), "steady-state window starts at this strain (default: the last third)")
         ("csv", tools::po::value<std::string>(), "time series, one row a step")
         ("output", tools::po::value<std::string>(), "final configuration (.data or .xyz)");
+    tools::add_checkpoint_options(desc);
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "jampack-shear: athermal quasistatic shear")) return 0;
     tools::require<double>(vm, "dgamma", [](double d) { return d > 0; }, "it must be > 0");
@@ -122,6 +157,7 @@ int main(int argc, char** argv) {
     if (at_pressure && !vm.count("pressure")) jampack::detail::throw_invalid("--ensemble pressure needs --pressure P");
     tools::require<double>(vm, "pressure", [](double p) { return p > 0 && std::isfinite(p); }, "it must be finite and > 0");
     tools::require<double>(vm, "ptol", [](double t) { return t > 0; }, "it must be > 0");
+    tools::check_checkpoint_options(vm);
     return tools::dispatch(tools::start_dimension(vm), vm["precision"].as<std::string>(), vm["potential"].as<std::string>(),
                            [&]<int Dim, class S, class Pot>() {
                              if (at_pressure) return shear<Dim, S, Pot>(vm, constant_pressure<S>{S(vm["pressure"].as<double>()), vm["ptol"].as<double>()});

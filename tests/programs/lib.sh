@@ -32,6 +32,26 @@ check() {
   if awk -v v="$2" "BEGIN { exit !($3) }"; then echo "ok: $1 = $2"; else echo "FAIL: $1 = $2, want $3"; failures=$((failures + 1)); fi
 }
 
+# summary_bits <file>: the summary lines without what may differ between equal runs (wall
+# times, the thread count)
+summary_bits() { grep -Ev '^((sample_[0-9]+_)?wall_s|threads):' "$1"; }
+# csv_bits <file>: a CSV without its wall_s and cpu_s columns
+csv_bits() {
+  awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) drop[i] = ($i == "wall_s" || $i == "cpu_s")}
+    {out = ""; n = 0; for (i = 1; i <= NF; i++) if (!drop[i]) {out = out (n++ ? "," : "") $i}; print out}' "$1"
+}
+
+# same_bits <what> <file a> <file b>: bit-identical; summaries (*.txt) and CSVs compared
+# without their times
+same_bits() {
+  local a=$2 b=$3
+  case $a in
+    *.txt) summary_bits "$a" > "$a.bits"; summary_bits "$b" > "$b.bits"; a=$a.bits; b=$b.bits ;;
+    *.csv) csv_bits "$a" > "$a.bits"; csv_bits "$b" > "$b.bits"; a=$a.bits; b=$b.bits ;;
+  esac
+  if [ -s "$a" ] && cmp -s "$a" "$b"; then echo "ok: $1"; else echo "FAIL: $1 ($a, $b differ)"; failures=$((failures + 1)); fi
+}
+
 finish() {
   [ $failures -eq 0 ] && echo "all passed" || echo "$failures failed"
   exit $((failures > 0))

@@ -1,0 +1,91 @@
+#pragma once
+// One sample of jampack-jam: what it found (the search, the annealing, the equation of state),
+// the stage it reached, and how that goes into and out of its checkpoint, so that a resumed
+// sample continues where the interrupted one stood.
+
+#include "checkpointing.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <string>
+
+namespace tools {
+
+/// The stages of a sample, in order: the search (after the preparation), the annealing, the
+/// equation of state, done. Only the first two are resumable inside.
+enum class sample_stage { search, anneal, eos, done };
+
+template <int Dim, class S>
+struct sample_result {
+  sample_stage stage = sample_stage::search;
+  jampack::jamming_state<S> search;                 // its result is the sample's phi_J
+  jampack::annealing_state<Dim, S> annealing;       // with --anneal-phi
+  std::optional<jampack::annealing_result<S>> anneal;
+  double mc_acceptance = NAN;
+  long force_evals = 0;                             // of the stages done
+  std::string status = "converged";
+  std::string eos_rows;
+  const jampack::jamming_result<S>& jamming() const { return search.result; }
+};
+
+/// Everything of a sample and its scene into a checkpoint, and back.
+template <int Dim, class S, class Scene>
+void save_sample(jampack::checkpoint& cp, const sample_result<Dim, S>& r, const Scene& scene, const typename Scene::positions_type& x) {
+  jampack::save_scene(cp, "scene", scene, x);
+  cp.put_value("stage", long(r.stage));
+  jampack::save_state(cp, "search", r.search);
+  jampack::save_state(cp, "annealing", r.annealing);
+  cp.put_value("annealed", r.anneal.has_value());
+  cp.put_value("mc_acceptance", r.mc_acceptance);
+  cp.put_value("force_evals", r.force_evals);
+  cp.put("status", r.status);
+  cp.put("eos_rows", r.eos_rows);
+}
+template <int Dim, class S, class Scene>
+void load_sample(const jampack::checkpoint& cp, sample_result<Dim, S>& r, Scene& scene, typename Scene::positions_type& x) {
+  jampack::load_scene(cp, "scene", scene, x);
+  const long stage = cp.get<long>("stage");
+  if (stage < 0 || stage > long(sample_stage::done)) jampack::detail::throw_invalid("checkpoint '", cp.source(), "': stage ", stage);
+  r.stage = sample_stage(stage);
+  jampack::load_state(cp, "search", r.search);
+  jampack::load_state(cp, "annealing", r.annealing);
+  if (cp.get<bool>("annealed")) r.anneal = r.annealing.result;
+  r.mc_acceptance = cp.get<double>("mc_acceptance");
+  r.force_evals = cp.get<long>("force_evals");
+  r.status = cp.raw("status");
+  r.eos_rows = cp.raw("eos_rows");
+}
+
+/// The file named by option `key` for sample k (_k inserted when --samples > 1).
+inline std::string sample_file(const po::variables_map& vm, const std::string& key, int k) {
+  return jampack::sample_path(vm[key].as<std::string>(), k, vm["samples"].as<int>());
+}
+
+/// True when a signal stopped some sample (a signal after the last sample ended stops nothing).
+template <class Outcomes>
+bool interrupted_any(const Outcomes& results) {
+  return interrupt_requested() && std::any_of(results.begin(), results.end(), [](const auto& r) { return !r.ok(); });
+}
+
+/// The summary of a run stopped by a signal: which samples were done; exit_interrupted.
+template <class Outcomes>
+int interrupted_summary(const Outcomes& results) {
+  for (std::size_t k = 0; k < results.size(); ++k)
+    summary("sample_" + std::to_string(k) + "_status", results[k].ok() ? "done" : "interrupted");
+  summary("status", "interrupted");
+  return exit_interrupted;
+}
+
+/// The summary lines of sample k.
+template <int Dim, class S>
+void sample_summary(const sample_result<Dim, S>& r, double wall_s, int k) {
+  const std::string p = "sample_" + std::to_string(k) + "_";
+  auto emit = [](const std::string& key, const auto& v) { summary(key, v); };
+  summarize(r.jamming(), p, emit);
+  if (!std::isnan(r.mc_acceptance)) summary(p + "mc_acceptance", r.mc_acceptance);
+  if (r.anneal) summarize(*r.anneal, p, emit);
+  summary(p + "wall_s", wall_s);
+  summary(p + "status", r.status);
+}
+
+}  // namespace tools
