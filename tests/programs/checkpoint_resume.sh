@@ -20,20 +20,36 @@ same_outputs() {
 
 now() { date +%s.%N; }
 
+# where a checkpoint stands: value_in <checkpoint> <key> (a value is the line after its key)
+value_in() { awk -v k="$2" 'p {print; exit} $1 == k {p = 1}' "$1"; }
+standing() {
+  if [ "$(value_in "$1" program)" = jampack-shear ]; then
+    echo "step $(value_in "$1" shear.step)"
+  else
+    echo "stage $(value_in "$1" stage), search minimizations $(value_in "$1" search.result.minimizations), compression steps $(value_in "$1" annealing.compression.steps), cyclic steps $(value_in "$1" annealing.shear.step), annealed search minimizations $(value_in "$1" annealing.search.result.minimizations)"
+  fi
+}
+
 # kill_chain <dir> <seconds of an uninterrupted run> <program> <args...>: in <dir>, runs the
 # command with a checkpoint written every step, kills it with SIGKILL after a random delay,
 # resumes (from the checkpoint if there is one yet), 5 kills in all; the sixth run finishes.
+# The kills fall at 5 random moments of the run's own time, sorted, between 5% and 90% of the
+# uninterrupted run (a resumed run skips what is done, so the moments spread over all stages).
 # A run that ended before its kill does not count: the chain starts again from nothing.
 kill_chain() {
   local dir=$1 t=$2
   shift 2
   mkdir -p "$dir"
   local kills=0 tries=0 delay rc resume
+  local -a delays
+  read -r -a delays <<< "$(awk -v seed="$RANDOM" -v t="$t" 'BEGIN {srand(seed)
+    for (i = 1; i <= 5; i++) {v = 0.05 + 0.85 * rand(); for (j = i; j > 1 && m[j - 1] > v; j--) m[j] = m[j - 1]; m[j] = v}
+    prev = 0; for (i = 1; i <= 5; i++) {d = m[i] - prev; if (d < 0.02) d = 0.02; printf "%.3f ", d * t; prev = m[i]}}')"
   while [ $kills -lt 5 ] && [ $tries -lt 30 ]; do
     tries=$((tries + 1))
     resume=()
     [ -e "$dir/ck" ] && resume=(--resume ck)
-    delay=$(awk -v r="$RANDOM" -v t="$t" 'BEGIN {printf "%.3f", (0.03 + 0.12 * r / 32767) * t}')
+    delay=${delays[$kills]}
     (cd "$dir" && exec "$@" --checkpoint ck --checkpoint-every-steps 1 "${resume[@]}" > summary.txt 2> err.txt) &
     local pid=$!
     sleep "$delay"
@@ -42,7 +58,7 @@ kill_chain() {
     rc=$?
     if [ $rc -eq 137 ]; then
       kills=$((kills + 1))
-      echo "  kill $kills after $delay s ($([ -e "$dir/ck" ] && echo "a checkpoint to resume from" || echo "before the first checkpoint"))"
+      echo "  kill $kills after $delay s: $([ -e "$dir/ck" ] && standing "$dir/ck" || echo "before the first checkpoint")"
     else
       echo "  run ended (exit $rc) before its kill at $delay s: the chain starts again"
       kills=0
@@ -77,7 +93,7 @@ kill_chain search "$T" "${JAM_SEARCH[@]}"
 same_outputs "jamming search killed 5 times" search_ref search out.data
 
 # ---- mechanical annealing: the search, the compression to 0.645, cycles of A = 0.02, the search
-ANNEAL=("$JAM" --N 48 --phi 0.6 --seed 2 --dphi-min 1e-5 --final-cycle false --anneal-phi 0.645 --anneal-amplitude 0.02
+ANNEAL=("$JAM" --N 48 --phi 0.62 --seed 2 --dphi-min 1e-5 --final-cycle false --anneal-phi 0.645 --anneal-amplitude 0.02
         --anneal-dgamma 2e-3 --anneal-cycles 4 --output out.data --output-annealed annealed.data)
 reference anneal_ref "${ANNEAL[@]}"
 check "annealing ran cycles" "$(value_of sample_0_anneal_cycles anneal_ref/summary.txt)" "v >= 1"
@@ -142,7 +158,7 @@ expect_fail "'bad.ck' is corrupt: its checksum does not match" out2.data \
 expect_fail "cannot read checkpoint 'none.ck'" out2.data "$SH" --N 64 --pressure 1e-3 "${P_BASE[@]}" --output out2.data --resume none.ck
 cd ../anneal
 expect_fail "is for option.anneal-phi = 0.645; this run has no --anneal-phi" out2.data \
-  "$JAM" --N 48 --phi 0.6 --seed 2 --dphi-min 1e-5 --final-cycle false --anneal-amplitude 0.02 --anneal-dgamma 2e-3 --anneal-cycles 4 \
+  "$JAM" --N 48 --phi 0.62 --seed 2 --dphi-min 1e-5 --final-cycle false --anneal-amplitude 0.02 --anneal-dgamma 2e-3 --anneal-cycles 4 \
   --output out2.data --resume ck
 cd ..
 finish

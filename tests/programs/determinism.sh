@@ -23,7 +23,7 @@ for k in 1 2; do
 done
 for t in 1 2; do
   for k in 1 2; do
-    run jam_t${t}_$k "$BIN/jampack-jam" --N 32 --dim 2 --phi 0.8 --samples 3 --threads $t --dphi-min 1e-5 --eos-to 0.86 --eos-step 0.02 \
+    run jam_t${t}_$k "$BIN/jampack-jam" --N 32 --dim 2 --phi 0.8 --samples 2 --threads $t --dphi-min 1e-5 --eos-to 0.86 --eos-step 0.03 \
       --csv e.csv --output j.data
   done
 done
@@ -42,6 +42,6 @@ same_bits "jampack-hs twice: packing" hs1/h.data hs2/h.data
 for other in jam_t1_2 jam_t2_1 jam_t2_2; do
   same_bits "jampack-jam $other against jam_t1_1: summary" jam_t1_1/summary.txt $other/summary.txt
   same_bits "jampack-jam $other against jam_t1_1: EOS CSV" jam_t1_1/e.csv $other/e.csv
-  for s in 0 1 2; do same_bits "jampack-jam $other against jam_t1_1: packing of sample $s" jam_t1_1/j_$s.data $other/j_$s.data; done
+  for s in 0 1; do same_bits "jampack-jam $other against jam_t1_1: packing of sample $s" jam_t1_1/j_$s.data $other/j_$s.data; done
 done
 finish

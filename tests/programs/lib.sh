@@ -33,8 +33,8 @@ check() {
 }
 
 # summary_bits <file>: the summary lines without what may differ between equal runs (wall
-# times, the thread count)
-summary_bits() { grep -Ev '^((sample_[0-9]+_)?wall_s|threads):' "$1"; }
+# times and rates, the thread count)
+summary_bits() { grep -Ev '^((sample_[0-9]+_)?wall_s|threads|[a-z_]*_per_second):' "$1"; }
 # csv_bits <file>: a CSV without its wall_s and cpu_s columns
 csv_bits() {
   awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) drop[i] = ($i == "wall_s" || $i == "cpu_s")}

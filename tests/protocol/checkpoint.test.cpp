@@ -4,9 +4,12 @@
 //   byte, one byte changed, another format version, and a header that differs (message names
 //   the key, the value found and the value expected);
 // - a jamming search, a cyclic shear at constant volume, a uniform shear at constant pressure
-//   and a mechanical annealing stopped at a checkpoint and continued in a fresh scene made from
-//   the same start give the same bits as the run that never stopped: positions, box, result;
-// - the neighbor list is part of the state: restored, its pairs are the interrupted run's.
+//   and a mechanical annealing (compression, cycles, search) stopped at a checkpoint and continued in a fresh scene made from
+//   the same start (and stopped again at once, before any minimization, and continued again)
+//   give the same bits as the run that never stopped: positions, box, result;
+// - the neighbor list is part of the state: restored, its pairs are the interrupted run's, and
+//   a checkpoint taken again before the list is rebuilt still holds it (a resumed run that is
+//   checkpointed and killed before its first evaluation).
 
 #include <doctest/doctest.h>
 
@@ -31,14 +34,20 @@ packing<S> start_packing() {
 }
 
 /// Runs `protocol(scene, x, state, hook)` from a fresh start with a hook that saves scene and
-/// state at its call `stop_at` and stops; then continues from that checkpoint's text in a
-/// second fresh start. Returns the finished packing, state and the checkpoint's size.
+/// state at its call `stops[0]` and stops; continues from that checkpoint's text in a fresh
+/// start, stopped again at its call stops[1], and so on; the last run finishes. Returns the
+/// finished packing and state.
 template <class S, class State, class Protocol>
-std::pair<packing<S>, State> stopped_and_resumed(Protocol&& protocol, long stop_at) {
+std::pair<packing<S>, State> stopped_and_resumed(Protocol&& protocol, std::vector<long> stops) {
   std::string text;
-  {
+  for (const long stop_at : stops) {
     auto p = start_packing<S>();
     State st;
+    if (!text.empty()) {
+      const auto cp = checkpoint::parse(text, "resume");
+      load_scene(cp, "scene", p.scene, p.x);
+      load_state(cp, "state", st);
+    }
     long calls = 0;
     auto hook = [&](const auto&) {
       if (++calls < stop_at) return;
@@ -50,7 +59,6 @@ std::pair<packing<S>, State> stopped_and_resumed(Protocol&& protocol, long stop_
     };
     CHECK_THROWS_AS(protocol(p.scene, p.x, st, hook), stop_here);
   }
-  REQUIRE(!text.empty());
   auto q = start_packing<S>();
   State st;
   const auto cp = checkpoint::parse(text, "resume");
@@ -169,7 +177,7 @@ TEST_CASE("a jamming search stopped at a checkpoint and resumed gives the uninte
   // in the bisection, in the final compression and in the final decompression
   for (const long stop_at : {2L, steps / 2, steps - 3}) {
     CAPTURE(stop_at);
-    const auto resumed = stopped_and_resumed<S, jamming_state<S>>(search, stop_at);
+    const auto resumed = stopped_and_resumed<S, jamming_state<S>>(search, {stop_at, 1, 2});
     check_same_packing(resumed.first, ref.first);
     CHECK(bits(resumed.second) == bits(ref.second));
     CHECK(resumed.second.result.phi_j == ref.second.result.phi_j);
@@ -192,7 +200,7 @@ TEST_CASE_TEMPLATE("cyclic shear at constant volume and uniform shear at constan
   REQUIRE(ref.second.result.steps == 36);
   for (const long stop_at : {5L, 12L, 30L}) {  // inside cycle 1, at the start of cycle 2, inside cycle 3
     CAPTURE(stop_at);
-    const auto resumed = stopped_and_resumed<S, shear_state<3, S>>(cyclic, stop_at);
+    const auto resumed = stopped_and_resumed<S, shear_state<3, S>>(cyclic, {stop_at, 1});
     check_same_packing(resumed.first, ref.first);
     CHECK(bits(resumed.second) == bits(ref.second));
   }
@@ -205,14 +213,14 @@ TEST_CASE_TEMPLATE("cyclic shear at constant volume and uniform shear at constan
   REQUIRE(ref_p.second.result.steps == 10);
   for (const long stop_at : {1L, 7L}) {
     CAPTURE(stop_at);
-    const auto resumed = stopped_and_resumed<S, shear_state<3, S>>(uniform, stop_at);
+    const auto resumed = stopped_and_resumed<S, shear_state<3, S>>(uniform, {stop_at});
     check_same_packing(resumed.first, ref_p.first);
     CHECK(bits(resumed.second) == bits(ref_p.second));
     CHECK(resumed.second.result.last.observed.phi == ref_p.second.result.last.observed.phi);
   }
 }
 
-TEST_CASE("a mechanical annealing resumed in its cycles or in its search gives the same bits") {
+TEST_CASE("a mechanical annealing resumed in its compression, its cycles or its search gives the same bits") {
   using S = double;
   const conjugate_gradient minimizer;
   const max_force_below conv{1e-13};
@@ -230,16 +238,18 @@ TEST_CASE("a mechanical annealing resumed in its cycles or in its search gives t
   };
   const auto ref = uninterrupted<S, annealing_state<3, S>>(anneal);
   const long cycle_steps = ref.second.shear.step;
+  REQUIRE(ref.second.compression.steps == 4);  // 0.62 to 0.64 in steps of 5e-3
   REQUIRE(cycle_steps >= 8);
   REQUIRE(ref.second.result.jamming.minimizations > 3);
-  for (const long stop_at : {3L, cycle_steps + 2}) {  // in the cycles, in the search
+  // hooks: 3 in the compression (before its steps 2 to 4), then cycle_steps - 1 in the cycles
+  for (const long stop_at : {2L, 6L, cycle_steps + 5}) {  // in the compression, the cycles, the search
     CAPTURE(stop_at);
     const auto resumed = stopped_and_resumed<S, annealing_state<3, S>>(
         [&](auto& scene, auto& x, annealing_state<3, S>& st, auto&& hook) {
-          if (st.stage == annealing_stage::compress) set_packing_fraction(scene, x, S(0.62));
+          if (!st.compression.started) set_packing_fraction(scene, x, S(0.62));  // a fresh start, not a resume
           return mechanical_annealing(scene, x, minimizer, conv, ap, null_observer{}, st, hook);
         },
-        stop_at);
+        {stop_at, 1});
     check_same_packing(resumed.first, ref.first);
     CHECK(bits(resumed.second) == bits(ref.second));
   }
@@ -255,6 +265,10 @@ TEST_CASE("the restored neighbor list is the interrupted run's, not a fresh buil
   save_scene(cp, "scene", p.scene, p.x);
   auto q = start_packing<double>();
   load_scene(checkpoint::parse(cp.text(), "t"), "scene", q.scene, q.x);
+  // saved again before any evaluation (a resumed run checkpointed at once), the list is the same
+  const auto pending = q.scene.neighbors().last_build();
+  CHECK(pending.valid);
+  CHECK((pending.x.array() == before.x.array()).all());
   const long builds = q.scene.neighbors().builds();
   (void)q.scene.energy(q.x);  // the first evaluation rebuilds the saved list, then keeps it
   CHECK(q.scene.neighbors().builds() == builds + 1);

@@ -63,7 +63,10 @@ class verlet_list {
     vector_t<Dim, Scalar> lengths = vector_t<Dim, Scalar>::Ones();
     Scalar strain = 0;
   };
-  build_record last_build() const { return {m_valid, m_x0, m_build_lengths, m_build_strain}; }
+  build_record last_build() const {
+    if (m_restore.valid) return m_restore;  // restored, not rebuilt yet: still the same list
+    return {m_valid, m_x0, m_build_lengths, m_build_strain};
+  }
   /// The next `prepare` first rebuilds the list of `r` (in the box of r's lengths and strain),
   /// then applies the rebuild rule to the positions it is given, as the interrupted run did.
   void restore(build_record r) {

@@ -144,9 +144,19 @@ void checkpoint_fields(annealing_result<S>& r, F&& f) {
   f("jamming", r.jamming);
 }
 
+template <class S, class F>
+void checkpoint_fields(compression_state<S>& s, F&& f) {
+  f("started", s.started);
+  f("done", s.done);
+  f("phi0", s.phi0);
+  f("steps", s.steps);
+  f("force_evaluations", s.force_evaluations);
+}
+
 template <int Dim, class S, class F>
 void checkpoint_fields(annealing_state<Dim, S>& s, F&& f) {
   f("stage", s.stage);
+  f("compression", s.compression);
   f("shear", s.shear);
   f("search", s.search);
   f("result", s.result);

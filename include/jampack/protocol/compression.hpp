@@ -5,6 +5,7 @@
 /// Rapid quench, and the isotropic equation of state P(phi) by small steps.
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "../boundary/affine.hpp"
@@ -39,6 +40,54 @@ template <class Scene, class M, class Conv>
   return relax(scene, x, minimizer, conv, constant_volume{});
 }
 
+/// Where an isotropic compression stands between two steps: the packing fraction it started
+/// from and the steps done. A default state is a compression not yet begun.
+template <class S>
+struct compression_state {
+  bool started = false;
+  bool done = false;
+  S phi0 = 0;      ///< packing fraction when the compression began
+  long steps = 0;  ///< compression steps done
+  long force_evaluations = 0;
+};
+
+/// Isotropic equation of state, resumable form: from `state` (default: the current packing
+/// fraction), compress in steps of dphi to phi_target (the last step lands on it exactly),
+/// relaxing the energy after each step; observer(record, scene, x) after each step, which ends
+/// the compression if it did not converge. `at_checkpoint(state)` is called before every step
+/// after the first, between two minimizations.
+template <class Scene, class M, class Conv, class Obs, class Hook>
+void isotropic_compression(Scene& scene, typename Scene::positions_type& x, M&& minimizer, const Conv& conv,
+                           typename Scene::scalar_type phi_target, double dphi, Obs&& observer,
+                           compression_state<typename Scene::scalar_type>& state, Hook&& at_checkpoint) {
+  using S = typename Scene::scalar_type;
+  detail::relaxation_arguments<Scene, M, Conv, constant_volume>::check();
+  static_assert(Observer<std::remove_cvref_t<Obs>, relax_record<Scene::dim, S>, Scene>,
+                "the observer must be callable as observer(record, scene, x) with a relax_record");
+  if (!(dphi > 0)) detail::throw_invalid("compression step dphi is ", dphi, "; it must be > 0");
+  if (!(phi_target > 0 && phi_target < 1)) detail::throw_invalid("target packing fraction is ", phi_target, "; it must lie in (0, 1)");
+  auto& st = state;
+  if (!st.started) {
+    st.phi0 = packing_fraction(scene, x);
+    if (phi_target < st.phi0)
+      detail::throw_invalid("target packing fraction ", phi_target, " is below the start ", st.phi0, "; this is a compression");
+    st.started = true;
+  }
+  const auto steps = static_cast<long>(std::ceil(double((phi_target - st.phi0) / S(dphi)) - 1e-9));
+  while (!st.done && st.steps < steps) {
+    if constexpr (!is_null_observer_v<Hook>)
+      if (st.steps > 0) at_checkpoint(std::as_const(st));
+    const long k = st.steps + 1;
+    const S phi = k == steps ? phi_target : st.phi0 + S(k) * S(dphi);
+    auto rec = rapid_quench(scene, x, minimizer, conv, phi);
+    rec.step = st.steps = k;
+    st.force_evaluations += rec.relaxation.force_evaluations;
+    if constexpr (!is_null_observer_v<Obs>) observer(rec, scene, x);
+    if (!rec.relaxation.converged()) break;
+  }
+  st.done = true;
+}
+
 /// Isotropic equation of state: from the current packing fraction, compress in steps of dphi
 /// to phi_target (the last step lands on it exactly), relaxing the energy after each step. The
 /// observer gets (record, scene, x); record.gamma holds the strain (unchanged), observed.phi
@@ -48,23 +97,15 @@ template <class Scene, class M, class Conv, class Obs = null_observer>
     Scene& scene, typename Scene::positions_type& x, M&& minimizer, const Conv& conv,
     typename Scene::scalar_type phi_target, double dphi = 1e-4, Obs&& observer = {}) {
   using S = typename Scene::scalar_type;
-  detail::relaxation_arguments<Scene, M, Conv, constant_volume>::check();
   static_assert(Observer<std::remove_cvref_t<Obs>, relax_record<Scene::dim, S>, Scene>,
                 "the observer must be callable as observer(record, scene, x) with a relax_record");
-  if (!(dphi > 0)) detail::throw_invalid("compression step dphi is ", dphi, "; it must be > 0");
-  if (!(phi_target > 0 && phi_target < 1)) detail::throw_invalid("target packing fraction is ", phi_target, "; it must lie in (0, 1)");
-  const S phi0 = packing_fraction(scene, x);
-  if (phi_target < phi0) detail::throw_invalid("target packing fraction ", phi_target, " is below the start ", phi0, "; this is a compression");
   std::vector<relax_record<Scene::dim, S>> out;
-  const auto steps = static_cast<long>(std::ceil(double((phi_target - phi0) / S(dphi)) - 1e-9));
-  for (long k = 1; k <= steps; ++k) {
-    const S phi = k == steps ? phi_target : phi0 + S(k) * S(dphi);
-    auto rec = rapid_quench(scene, x, minimizer, conv, phi);
-    rec.step = k;
-    if constexpr (!is_null_observer_v<Obs>) observer(rec, scene, x);
-    out.push_back(std::move(rec));
-    if (!out.back().relaxation.converged()) break;
-  }
+  compression_state<S> state;
+  auto keep = [&](const relax_record<Scene::dim, S>& rec, Scene& sc, typename Scene::positions_type& y) {
+    if constexpr (!is_null_observer_v<Obs>) observer(rec, sc, y);
+    out.push_back(rec);
+  };
+  isotropic_compression(scene, x, std::forward<M>(minimizer), conv, phi_target, dphi, keep, state, null_observer{});
   return out;
 }
 

@@ -95,15 +95,15 @@ struct annealing_result {
   jamming_result<S> jamming;  ///< the search for phi_j from the annealed packing
 };
 
-/// Where a mechanical annealing stands: its stage, the cyclic shear's and the search's own
-/// states, and the result so far. The compression stage is not resumable inside: a run resumed
-/// from a checkpoint taken before it compresses again from there (the same bits). A default
-/// state is an annealing not yet begun.
+/// Where a mechanical annealing stands: its stage, the compression's, the cyclic shear's and
+/// the search's own states, and the result so far. A default state is an annealing not yet
+/// begun.
 enum class annealing_stage { compress, cycle, search, done };
 
 template <int Dim, class S>
 struct annealing_state {
   annealing_stage stage = annealing_stage::compress;
+  compression_state<S> compression;
   shear_state<Dim, S> shear;
   jamming_state<S> search;
   annealing_result<S> result;
@@ -114,7 +114,7 @@ struct annealing_state {
 /// absorbing state (or max_cycles). Leaves x annealed at phi (unjammed if it worked).
 ///
 /// Resumable form: goes on from `state` and calls `at_checkpoint(state)` between the
-/// minimizations of the cyclic shear; stops at stage `search`.
+/// minimizations of the compression and of the cyclic shear; stops at stage `search`.
 template <class Scene, class M, class Conv, class Hook = null_observer>
 [[nodiscard]] annealing_result<typename Scene::scalar_type> anneal_by_cyclic_shear(Scene& scene, typename Scene::positions_type& x, M&& minimizer,
                                                                      const Conv& conv, const annealing_parameters& p,
@@ -123,13 +123,17 @@ template <class Scene, class M, class Conv, class Hook = null_observer>
   using S = typename Scene::scalar_type;
   detail::relaxation_arguments<Scene, M, Conv, constant_volume>::check();
   auto& out = state.result;
+  auto hook = [&](const auto&) {
+    if constexpr (!is_null_observer_v<Hook>) at_checkpoint(std::as_const(state));
+  };
   if (state.stage == annealing_stage::compress) {
-    const S phi0 = packing_fraction(scene, x);
-    if (!(S(p.phi) > phi0)) detail::throw_invalid("annealing density ", p.phi, " is not above the start ", phi0);
-    for (const auto& rec : isotropic_compression(scene, x, minimizer, conv, S(p.phi), p.compress_step)) {
-      out.force_evaluations += rec.relaxation.force_evaluations;
-      out.fallbacks += rec.relaxation.fallbacks;
+    if (!state.compression.started) {
+      const S phi0 = packing_fraction(scene, x);
+      if (!(S(p.phi) > phi0)) detail::throw_invalid("annealing density ", p.phi, " is not above the start ", phi0);
     }
+    auto count = [&](const auto& rec, const auto&, const auto&) { out.fallbacks += rec.relaxation.fallbacks; };
+    isotropic_compression(scene, x, minimizer, conv, S(p.phi), p.compress_step, count, state.compression, hook);
+    out.force_evaluations += state.compression.force_evaluations;
     state.stage = annealing_stage::cycle;
   }
   if (state.stage == annealing_stage::cycle) {
@@ -139,9 +143,6 @@ template <class Scene, class M, class Conv, class Hook = null_observer>
     cp.cycles = p.max_cycles;
     cp.return_tolerance = p.return_tolerance;
     cp.stop_when_absorbed = true;
-    auto hook = [&](const auto&) {
-      if constexpr (!is_null_observer_v<Hook>) at_checkpoint(std::as_const(state));
-    };
     const auto cyc = cyclic_shear(scene, x, minimizer, conv, cp, constant_volume{}, null_observer{}, state.shear, hook);
     out.cycles = cyc.cycles;
     out.absorbing_cycle = cyc.absorbing_cycle;
@@ -181,7 +182,7 @@ void summarize(const annealing_result<S>& r, const std::string& prefix, Emit&& e
 /// result)` sees the annealed packing at phi before the search moves it (to write it, say).
 ///
 /// Resumable form: goes on from `state`, `at_checkpoint(state)` between minimizations of the
-/// cyclic shear and of the search; on_annealed is called when the cycles end, so not again by a
+/// compression, the cyclic shear and the search; on_annealed is called when the cycles end, so not again by a
 /// run resumed in the search.
 template <class Scene, class M, class Conv, class Hook, class Checkpoint>
 [[nodiscard]] annealing_result<typename Scene::scalar_type> mechanical_annealing(Scene& scene, typename Scene::positions_type& x, M&& minimizer,
