@@ -15,6 +15,7 @@
 /// The fields of each state are listed once, in checkpoint_fields(value, field), which both
 /// directions walk.
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 #include <type_traits>
