@@ -57,9 +57,37 @@ if(JAMPACK_NATIVE)
   endif()
 endif()
 
+# jampack::quad: the library plus the quad scalar (core/quad.hpp: Boost's float128 over
+# libquadmath). Optional and separate, so that the header-only library and consumers without
+# libquadmath are unaffected: only code that links jampack::quad gets -lquadmath and the
+# definition JAMPACK_HAS_QUAD (which the tests and programs use to add quad to their scalars).
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_LIBRARIES quadmath)
+set(CMAKE_REQUIRED_INCLUDES ${Boost_INCLUDE_DIRS})
+check_cxx_source_compiles([=[
+#include <boost/multiprecision/float128.hpp>
+int main() { boost::multiprecision::float128 a = 2; return sqrt(a) > 1 ? 0 : 1; }
+]=] JAMPACK_QUADMATH_LINKS)
+unset(CMAKE_REQUIRED_LIBRARIES)
+unset(CMAKE_REQUIRED_INCLUDES)
+option(JAMPACK_QUAD "Define jampack::quad and build the tests and programs with the quad scalar (needs Boost and libquadmath)"
+       ${JAMPACK_QUADMATH_LINKS})
+if(JAMPACK_QUAD AND NOT JAMPACK_QUADMATH_LINKS)
+  message(FATAL_ERROR "JAMPACK_QUAD is ON but Boost's float128 with libquadmath does not compile and link here")
+endif()
+set(JAMPACK_EXPORTED_TARGETS jampack jampack_native)
+if(JAMPACK_QUAD)
+  add_library(jampack_quad INTERFACE)
+  add_library(jampack::quad ALIAS jampack_quad)
+  set_target_properties(jampack_quad PROPERTIES EXPORT_NAME quad)
+  target_link_libraries(jampack_quad INTERFACE jampack quadmath)
+  target_compile_definitions(jampack_quad INTERFACE JAMPACK_HAS_QUAD=1)
+  list(APPEND JAMPACK_EXPORTED_TARGETS jampack_quad)
+endif()
+
 # ---- install and package export: find_package(jampack CONFIG REQUIRED) ----
 include(CMakePackageConfigHelpers)
-install(TARGETS jampack jampack_native EXPORT jampackTargets)
+install(TARGETS ${JAMPACK_EXPORTED_TARGETS} EXPORT jampackTargets)
 install(DIRECTORY include/jampack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT jampackTargets NAMESPACE jampack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/jampack)
 configure_package_config_file(cmake/jampackConfig.cmake.in

@@ -3,6 +3,8 @@ find_package(doctest REQUIRED)
 add_library(jampack_doctest_main OBJECT support/doctest_main.cpp)
 target_link_libraries(jampack_doctest_main PUBLIC doctest::doctest)
 target_compile_features(jampack_doctest_main PUBLIC cxx_std_20)
+# doctest::Approx compares any type explicitly convertible to double (quad, in double)
+target_compile_definitions(jampack_doctest_main PUBLIC DOCTEST_CONFIG_INCLUDE_TYPE_TRAITS)
 
 # Tests run optimized (the physics checks relax real packings) but keep assertions on.
 set(JAMPACK_TEST_FLAGS -O2 -UNDEBUG)
@@ -16,11 +18,19 @@ if(JAMPACK_SANITIZE)
   target_compile_options(jampack_doctest_main PRIVATE -O1 -g ${JAMPACK_SANITIZE_FLAGS})
 endif()
 
+# With JAMPACK_QUAD the tests link jampack::quad, and support/scalars.hpp adds quad to the
+# scalars of the physics tests.
+set(JAMPACK_TEST_LIBRARY jampack::jampack)
+if(JAMPACK_QUAD)
+  set(JAMPACK_TEST_LIBRARY jampack::quad)
+endif()
+
 # jampack_add_test(<name> <source> [extra flags...]): one executable and one CTest test per
 # test file.
 function(jampack_add_test name src)
   add_executable(${name} ${src} $<TARGET_OBJECTS:jampack_doctest_main>)
-  target_link_libraries(${name} PRIVATE jampack::jampack doctest::doctest)
+  target_link_libraries(${name} PRIVATE ${JAMPACK_TEST_LIBRARY} doctest::doctest)
+  target_compile_definitions(${name} PRIVATE DOCTEST_CONFIG_INCLUDE_TYPE_TRAITS)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${JAMPACK_WARNINGS} ${JAMPACK_TEST_FLAGS} ${ARGN})
   target_link_options(${name} PRIVATE ${JAMPACK_SANITIZE_FLAGS})
@@ -32,6 +42,12 @@ function(jampack_add_test name src)
 endfunction()
 
 file(GLOB_RECURSE JAMPACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp)
+# linear response (observables/linear_response.hpp) needs Spectra, header-only (libspectra-dev)
+find_path(JAMPACK_SPECTRA_INCLUDE_DIR Spectra/SymEigsShiftSolver.h)
+if(NOT JAMPACK_SPECTRA_INCLUDE_DIR)
+  message(WARNING "Spectra (libspectra-dev) not found: the linear-response test is not built")
+  list(REMOVE_ITEM JAMPACK_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/observables/linear_response.test.cpp)
+endif()
 foreach(src ${JAMPACK_TEST_SOURCES})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${src})
   string(REPLACE ".test.cpp" "" rel ${rel})

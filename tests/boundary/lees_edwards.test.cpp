@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -117,8 +118,7 @@ void check_minimum_image(const Box& box, std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("minimum_image is the nearest image for separations shorter than min_width()/2", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("minimum_image is the nearest image for separations shorter than min_width()/2", S, JT_SCALARS) {
   const std::vector<S> strains = {S(0), S(0.3), S(0.49), S(0.5), S(0.51), S(-0.5), S(-0.49), S(1), S(7.3), S(-7.3)};
   std::uint64_t seed = 1;
   for (const auto& l : box_shapes<2, S>())
@@ -163,7 +163,7 @@ void check_tilt(const vector_t<Dim, S>& l, S gamma) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("the reduced tilt lies in [-L_x/2, L_x/2) and is congruent to gamma L_g", S, double, long double) {
+TEST_CASE_TEMPLATE("the reduced tilt lies in [-L_x/2, L_x/2) and is congruent to gamma L_g", S, JT_SCALARS) {
   for (S g : {S(0), S(1e-3), S(0.3), S(0.49), S(0.5), S(-0.5), S(0.51), S(-0.51), S(3.2), S(7.3), S(-7.3)}) {
     for (const auto& l : box_shapes<2, S>()) check_tilt<2, S>(l, g);
     for (const auto& l : box_shapes<3, S>()) check_tilt<3, S>(l, g);
@@ -182,7 +182,7 @@ TEST_CASE_TEMPLATE("the reduced tilt lies in [-L_x/2, L_x/2) and is congruent to
 
 // At gamma = k + 1/2 in a cube the tilt gamma L sits exactly on the edge of the reduction
 // interval; the rounding of t / L_x must not push the reduced tilt outside [-L_x/2, L_x/2).
-TEST_CASE_TEMPLATE("the reduced tilt stays in [-L_x/2, L_x/2) at half-integer strains", S, double, long double) {
+TEST_CASE_TEMPLATE("the reduced tilt stays in [-L_x/2, L_x/2) at half-integer strains", S, JT_SCALARS) {
   int outside = 0, total = 0;
   for (int li = 1; li <= 300; ++li) {
     const S l = S(li) / S(7) + S(3);
@@ -240,7 +240,7 @@ void check_min_width(const vector_t<Dim, S>& l) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("min_width is the narrowest cell width over the whole tilt range", S, double, long double) {
+TEST_CASE_TEMPLATE("min_width is the narrowest cell width over the whole tilt range", S, JT_SCALARS) {
   for (const auto& l : box_shapes<2, S>()) check_min_width<2, S>(l);
   for (const auto& l : box_shapes<3, S>()) check_min_width<3, S>(l);
   // a long flow axis: the tilted width L_x L_g / |(L_x/2, L_g)| is the narrowest
@@ -254,7 +254,8 @@ namespace {
   scene_case<D, S, harmonic, sizes_kind::bd, lees_edwards_box>,             \
       scene_case<D, S, hertzian, sizes_kind::pd, lees_edwards_box>
 #define JT_ALL_LE_CASES \
-  JT_LE_CASES(2, double), JT_LE_CASES(3, double), JT_LE_CASES(2, long double), JT_LE_CASES(3, long double)
+  JT_LE_CASES(2, double), JT_LE_CASES(3, double), JT_LE_CASES(2, long double), JT_LE_CASES(3, long double) \
+      JT_AND_QUAD(JT_LE_CASES, 3)
 
 /// Energy, forces and virial of two scenes at the same positions, and how far apart they are.
 template <class SceneA, class SceneB, class X>
@@ -313,7 +314,7 @@ TEST_CASE_TEMPLATE("strain gamma + k equals strain gamma for integer k (cubic bo
   }
 }
 
-TEST_CASE_TEMPLATE("a Lees-Edwards box at zero strain is the periodic box", S, double, long double) {
+TEST_CASE_TEMPLATE("a Lees-Edwards box at zero strain is the periodic box", S, JT_SCALARS) {
   rng gen(3);
   for (const auto& l : box_shapes<3, S>()) {
     const lees_edwards_box<3, S> le(l);

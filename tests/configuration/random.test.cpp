@@ -14,6 +14,7 @@
 #include <numbers>
 #include <tuple>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -121,7 +122,7 @@ TEST_CASE_TEMPLATE("random_packing orders particles in space and keeps every siz
   CHECK(mean_step(p.x) < 0.5 * mean_step(x0));
 }
 
-TEST_CASE_TEMPLATE("random_positions are uniform over the sheared cell", S, double, long double) {
+TEST_CASE_TEMPLATE("random_positions are uniform over the sheared cell", S, JT_SCALARS) {
   using std::sqrt;
   const index_type n = 20000;
   for (S strain : {S(0), S(0.3), S(-7.3)}) {
@@ -137,11 +138,11 @@ TEST_CASE_TEMPLATE("random_positions are uniform over the sheared cell", S, doub
     mean /= S(n);
     CAPTURE(strain);
     CHECK(outside == 0);
-    for (int k = 0; k < 3; ++k) CHECK(std::abs(double(mean[k]) - 0.5) < 4 * std::sqrt(1.0 / (12.0 * n)));
+    for (int k = 0; k < 3; ++k) CHECK(jt::abs(double(mean[k]) - 0.5) < 4 * jt::sqrt(1.0 / (12.0 * n)));
   }
 }
 
-TEST_CASE_TEMPLATE("bad packing requests throw invalid_input naming the value", S, double, long double) {
+TEST_CASE_TEMPLATE("bad packing requests throw invalid_input naming the value", S, JT_SCALARS) {
   using box3 = lees_edwards_box<3, S>;
   CHECK_THROWS_WITH_AS(random_packing<box3>(bidisperse<S>(1), 1, S(0.5), 1), doctest::Contains("particle count is 1"),
                        invalid_input);

@@ -17,6 +17,7 @@
 #include <numbers>
 #include <set>
 #include <string>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -26,11 +27,11 @@ template <class S>
 long double record_packing_fraction(const configuration_record<S>& r) {
   long double v = 0;
   for (S d : r.diameters) {
-    const long double dd = d;
+    const auto dd = static_cast<long double>(d);
     v += r.dim == 3 ? std::numbers::pi_v<long double> / 6 * dd * dd * dd : std::numbers::pi_v<long double> / 4 * dd * dd;
   }
   long double box = 1;
-  for (int k = 0; k < r.dim; ++k) box *= r.lengths[std::size_t(k)];
+  for (int k = 0; k < r.dim; ++k) box *= static_cast<long double>(r.lengths[std::size_t(k)]);
   return v / box;
 }
 
@@ -52,7 +53,7 @@ void check_record(int dim, const std::string& name, S phi) {
   }
   if (name == "pd") CHECK(distinct.size() == std::size_t(n));
   const long double got = record_packing_fraction(r);
-  CHECK(std::fabs(got / (long double)phi - 1) < 16 * std::numeric_limits<S>::epsilon());
+  CHECK(jt::fabs(got / (long double)phi - 1) < 16 * std::numeric_limits<S>::epsilon());
   bool inside = true;
   for (index_type i = 0; i < n; ++i)
     for (int k = 0; k < dim; ++k) {
@@ -64,8 +65,7 @@ void check_record(int dim, const std::string& name, S phi) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("random_record: mono, bd and pd records of N particles at the asked phi, in 2D and 3D", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("random_record: mono, bd and pd records of N particles at the asked phi, in 2D and 3D", S, JT_SCALARS) {
   for (int dim : {2, 3})
     for (const char* name : {"mono", "bd", "pd"}) {
       check_record<S>(dim, name, S(0.3));

@@ -1,9 +1,9 @@
 // The cast-based helpers of the minimum image against the standard library, in double and long
 // double, on random values of both signs and many magnitudes, every half k + 1/2 and integers:
-// - round_nearest(s) is std::round(s) (the nearest integer, ties away from zero) and, away from
-//   the halves, std::nearbyint(s); the remainder s - round_nearest(s) never exceeds 1/2 plus one
+// - round_nearest(s) is jt::round(s) (the nearest integer, ties away from zero) and, away from
+//   the halves, jt::nearbyint(s); the remainder s - round_nearest(s) never exceeds 1/2 plus one
 //   ulp of s for |s| < 2^52;
-// - floor_fast(s) is std::floor(s), -0, tiny negatives and negative integers included.
+// - floor_fast(s) is jt::floor(s), -0, tiny negatives and negative integers included.
 // One known deviation is kept as an expected failure (should_fail): the largest scalar below 1/2
 // rounds to 1, because s + 1/2 rounds up to 1 before the cast truncates it.
 
@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jampack;
 
@@ -30,12 +31,12 @@ std::vector<S> sample_values() {
     v.push_back(S(k) + S(0.5));
     // just beside each half, on both sides, but for the known deviation: the scalars nearest to
     // zero beside +-1/2 (see the should_fail case below)
-    if (k != -1) v.push_back(std::nextafter(S(k) + S(0.5), S(k + 1)));
-    if (k != 0) v.push_back(std::nextafter(S(k) + S(0.5), S(k)));
+    if (k != -1) v.push_back(jt::nextafter(S(k) + S(0.5), S(k + 1)));
+    if (k != 0) v.push_back(jt::nextafter(S(k) + S(0.5), S(k)));
   }
   rng r(17);
   for (int i = 0; i < 100000; ++i) {
-    const S magnitude = std::ldexp(S(1), static_cast<int>(r.below(80)) - 40);  // 2^-40 .. 2^39
+    const S magnitude = jt::ldexp(S(1), static_cast<int>(r.below(80)) - 40);  // 2^-40 .. 2^39
     v.push_back((S(r.uniform()) - S(0.5)) * 2 * magnitude);
   }
   return v;
@@ -43,43 +44,42 @@ std::vector<S> sample_values() {
 
 template <class S>
 bool is_half(S s) {
-  const S f = s - std::floor(s);
+  const S f = s - jt::floor(s);
   return f == S(0.5);
 }
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("round_nearest is std::round (ties away from zero), and std::nearbyint away from halves", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("round_nearest is std::round (ties away from zero), and std::nearbyint away from halves", S, JT_SCALARS) {
   long mismatches = 0, nearbyint_mismatches = 0, halves = 0;
   for (S s : sample_values<S>()) {
     const S r = detail::round_nearest(s);
-    if (r != std::round(s)) {
+    if (r != jt::round(s)) {
       ++mismatches;
       CAPTURE(s);
-      CHECK(r == std::round(s));
+      CHECK(r == jt::round(s));
     }
     if (is_half(s)) ++halves;
-    else if (r != std::nearbyint(s)) ++nearbyint_mismatches;
+    else if (r != jt::nearbyint(s)) ++nearbyint_mismatches;
   }
   CHECK(mismatches == 0);
   CHECK(nearbyint_mismatches == 0);
   CHECK(halves > 2000);  // the ties were exercised
 }
 
-TEST_CASE_TEMPLATE("round_nearest leaves a remainder of at most 1/2 plus one ulp, up to 2^52", S, double, long double) {
+TEST_CASE_TEMPLATE("round_nearest leaves a remainder of at most 1/2 plus one ulp, up to 2^52", S, JT_SCALARS) {
   using std::abs;
   std::vector<S> v = sample_values<S>();
-  v.push_back(std::nextafter(S(0.5), S(0)));
-  v.push_back(-std::nextafter(S(0.5), S(0)));
+  v.push_back(jt::nextafter(S(0.5), S(0)));
+  v.push_back(-jt::nextafter(S(0.5), S(0)));
   for (S s : v) {
     const S r = detail::round_nearest(s);
-    const S ulp = std::nextafter(abs(s), std::numeric_limits<S>::infinity()) - abs(s);
+    const S ulp = jt::nextafter(abs(s), std::numeric_limits<S>::infinity()) - abs(s);
     if (!(abs(s - r) <= S(0.5) + ulp)) {
       CAPTURE(s);
       CHECK(abs(s - r) <= S(0.5) + ulp);
     }
-    CHECK(r == std::trunc(r));  // an integer
+    CHECK(r == jt::trunc(r));  // an integer
   }
 }
 
@@ -89,19 +89,19 @@ TEST_CASE_TEMPLATE("round_nearest rounds the largest scalar below 1/2 to 0, its 
   // s + 1/2 is 1 - ulp(s)/2, a tie that rounds to even: 1; the cast then truncates 1 to 1.
   // Harmless for the minimum image (either image is within one ulp of half the box), kept here
   // so that a fix is noticed. A fix: add copysign(1/2 - eps/4, s) instead of copysign(1/2, s).
-  const S s = std::nextafter(S(0.5), S(0));
+  const S s = jt::nextafter(S(0.5), S(0));
   CHECK(detail::round_nearest(s) == S(0));
   CHECK(detail::round_nearest(-s) == S(0));
 }
 
-TEST_CASE_TEMPLATE("floor_fast is std::floor, on -0, tiny negatives and negative integers too", S, double, long double) {
+TEST_CASE_TEMPLATE("floor_fast is std::floor, on -0, tiny negatives and negative integers too", S, JT_SCALARS) {
   long mismatches = 0;
   for (S s : sample_values<S>()) {
     const S f = detail::floor_fast(s);
-    if (f != std::floor(s)) {
+    if (f != jt::floor(s)) {
       ++mismatches;
       CAPTURE(s);
-      CHECK(f == std::floor(s));
+      CHECK(f == jt::floor(s));
     }
   }
   CHECK(mismatches == 0);

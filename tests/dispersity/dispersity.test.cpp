@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <limits>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jampack;
 
@@ -25,7 +26,7 @@ S eps() {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("bidisperse defaults are the paper's BD model: D = 1 and 1.4 at 50:50", S, double, long double) {
+TEST_CASE_TEMPLATE("bidisperse defaults are the paper's BD model: D = 1 and 1.4 at 50:50", S, JT_SCALARS) {
   for (index_type n : {2, 100, 2000}) {
     const bidisperse<S> bd(n);
     CHECK(bd.small_diameter() == S(1));
@@ -54,7 +55,7 @@ TEST_CASE_TEMPLATE("bidisperse defaults are the paper's BD model: D = 1 and 1.4 
 
 // The paper's ratio is 1.4 exactly; in long double "1.4" must be the long double nearest 1.4,
 // not the double nearest 1.4 widened (which is 9e-17 short: ~800 ulps of a long double).
-TEST_CASE_TEMPLATE("bidisperse default diameters are 1 and 1.4 to the scalar's precision", S, double, long double) {
+TEST_CASE_TEMPLATE("bidisperse default diameters are 1 and 1.4 to the scalar's precision", S, JT_SCALARS) {
   using std::abs;
   const S exact = S(7) / S(5);
   CHECK(abs(bidisperse<S>(10).large_diameter() - exact) <= eps<S>() * exact);
@@ -65,7 +66,7 @@ TEST_CASE_TEMPLATE("bidisperse default diameters are 1 and 1.4 to the scalar's p
   CHECK(abs(mixed.pair_diameter(0, 1) - S(6) / S(5)) <= eps<S>() * S(1.2));
 }
 
-TEST_CASE_TEMPLATE("bidisperse contact distances are (D_i + D_j)/2 from the table", S, double, long double) {
+TEST_CASE_TEMPLATE("bidisperse contact distances are (D_i + D_j)/2 from the table", S, JT_SCALARS) {
   using std::abs;
   for (auto [ds, dl] : {std::pair<S, S>{S(1), S(7) / S(5)}, std::pair<S, S>{S(0.8), S(1.3)}, std::pair<S, S>{S(2), S(1)}}) {
     const bidisperse<S> bd(std::vector<std::uint8_t>{0, 1, 0, 1, 1}, ds, dl);
@@ -88,7 +89,7 @@ TEST_CASE_TEMPLATE("bidisperse contact distances are (D_i + D_j)/2 from the tabl
   CHECK(bd.pair_diameter(1, 2) == before);
 }
 
-TEST_CASE_TEMPLATE("bad bidisperse sizes throw invalid_input naming the value", S, double, long double) {
+TEST_CASE_TEMPLATE("bad bidisperse sizes throw invalid_input naming the value", S, JT_SCALARS) {
   CHECK_THROWS_WITH_AS(bidisperse<S>(10, S(0)), doctest::Contains("small diameter is 0"), invalid_input);
   CHECK_THROWS_WITH_AS(bidisperse<S>(10, S(1), S(-1.5)), doctest::Contains("large diameter is -1.5"), invalid_input);
   CHECK_THROWS_WITH_AS(bidisperse<S>(10, S(1), std::numeric_limits<S>::infinity()),
@@ -104,8 +105,7 @@ TEST_CASE_TEMPLATE("bad bidisperse sizes throw invalid_input naming the value", 
                        invalid_input);
 }
 
-TEST_CASE_TEMPLATE("polydisperse holds one diameter a particle and rejects diameters <= 0 by index and value", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("polydisperse holds one diameter a particle and rejects diameters <= 0 by index and value", S, JT_SCALARS) {
   const polydisperse<S> pd(std::vector<S>{S(1.25), S(0.75), S(1.5)});
   CHECK(pd.pair_diameter(0, 1) == S(1));
   CHECK(pd.pair_diameter(1, 2) == S(1.125));
@@ -157,8 +157,7 @@ struct inverse_cube_law {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("the paper's PD law has mean diameter 1 with D_min = 0.725 and D_max = D_min / 0.45", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("the paper's PD law has mean diameter 1 with D_min = 0.725 and D_max = D_min / 0.45", S, JT_SCALARS) {
   const inverse_cube_law<S> law;
   using std::abs;
   CHECK(abs(law.mean() - 1) <= 16 * eps<S>());
@@ -167,7 +166,7 @@ TEST_CASE_TEMPLATE("the paper's PD law has mean diameter 1 with D_min = 0.725 an
 }
 
 TEST_CASE_TEMPLATE("paper_polydisperse is deterministic for a seed and draws from P(D) ~ D^-3 on [0.725, 0.725/0.45]", S,
-                   double, long double) {
+                   JT_SCALARS) {
   using std::abs;
   using std::sqrt;
   const inverse_cube_law<S> law;

@@ -8,11 +8,11 @@
 #include <jampack/jampack.hpp>
 
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jampack;
 
-TEST_CASE_TEMPLATE("a polydisperse list of 400 diameters with 500 positions is invalid_input at every entry", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("a polydisperse list of 400 diameters with 500 positions is invalid_input at every entry", S, JT_SCALARS) {
   const auto sizes = paper_polydisperse<S>(400, 7);
   const lees_edwards_box<3, S> box(vector_t<3, S>::Constant(S(12)));
   const positions_t<3, S> x = positions_t<3, S>::Random(3, 500) * S(6) + positions_t<3, S>::Constant(3, 500, S(6));
@@ -30,7 +30,7 @@ TEST_CASE_TEMPLATE("a polydisperse list of 400 diameters with 500 positions is i
                        doctest::Contains("polydisperse sizes hold 400 diameters but the configuration has 300"), invalid_input);
 }
 
-TEST_CASE_TEMPLATE("a bidisperse type list for another N is invalid_input when a record is made", S, double, long double) {
+TEST_CASE_TEMPLATE("a bidisperse type list for another N is invalid_input when a record is made", S, JT_SCALARS) {
   const bidisperse<S> sizes(10);
   const lees_edwards_box<2, S> box(vector_t<2, S>::Constant(S(8)));
   const positions_t<2, S> x = positions_t<2, S>::Zero(2, 12);

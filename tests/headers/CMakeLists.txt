@@ -2,6 +2,12 @@
 # under include/jampack, compiled into one object library. Building it is the test.
 file(GLOB_RECURSE JAMPACK_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
      ${PROJECT_SOURCE_DIR}/include/jampack/*.hpp)
+if(NOT JAMPACK_SPECTRA_INCLUDE_DIR)
+  list(REMOVE_ITEM JAMPACK_PUBLIC_HEADERS jampack/observables/linear_response.hpp)  # needs Spectra
+endif()
+if(NOT JAMPACK_QUAD)
+  list(REMOVE_ITEM JAMPACK_PUBLIC_HEADERS jampack/core/quad.hpp)  # needs libquadmath
+endif()
 set(header_units)
 foreach(header ${JAMPACK_PUBLIC_HEADERS})
   string(MAKE_C_IDENTIFIER ${header} id)
@@ -10,7 +16,7 @@ foreach(header ${JAMPACK_PUBLIC_HEADERS})
   list(APPEND header_units ${unit})
 endforeach()
 add_library(jampack_headers_alone OBJECT EXCLUDE_FROM_ALL ${header_units})
-target_link_libraries(jampack_headers_alone PRIVATE jampack::jampack)
+target_link_libraries(jampack_headers_alone PRIVATE ${JAMPACK_TEST_LIBRARY})
 target_compile_options(jampack_headers_alone PRIVATE ${JAMPACK_WARNINGS} -fsyntax-only)
 add_test(NAME headers_compile_alone
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target jampack_headers_alone)

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -40,7 +41,7 @@ void check_round_trip(record_sizes kind, S strain, std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE_TEMPLATE("extended XYZ files read back every coordinate, diameter, length, tilt and strain bit for bit", S,
-                   double, long double) {
+                   JT_SCALARS) {
   std::uint64_t seed = 100;
   for (record_sizes kind : {record_sizes::bd, record_sizes::pd, record_sizes::mono})
     for (S strain : {S(0), S(0.3), S(-0.5), S(7.3), S(0.1) / S(3)}) {
@@ -49,7 +50,7 @@ TEST_CASE_TEMPLATE("extended XYZ files read back every coordinate, diameter, len
     }
 }
 
-TEST_CASE_TEMPLATE("an extended XYZ file from another program is read correctly", S, double, long double) {
+TEST_CASE_TEMPLATE("an extended XYZ file from another program is read correctly", S, JT_SCALARS) {
   SUBCASE("3D, no jampack keys: the strain is the tilt over L_z") {
     const std::string text =
         "3\n"
@@ -81,7 +82,7 @@ TEST_CASE_TEMPLATE("an extended XYZ file from another program is read correctly"
     CHECK(r.lengths[0] == S(6));
     CHECK(r.lengths[1] == S(9));
     CHECK(r.tilt == S(-1.5));
-    CHECK(r.strain == S(3.1666666666666665L));
+    CHECK(r.strain == jt::decimal<S>("3.1666666666666665"));
     CHECK(r.coords == std::vector<S>{S(1), S(2), S(5.5), S(-0.25)});
     CHECK(r.types == std::vector<int>{1, 2});
     CHECK(r.diameters == std::vector<S>{S(1), S(7) / S(5)});
@@ -112,7 +113,7 @@ struct bad_case {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("malformed extended XYZ throws invalid_input naming the offending value", S, double, long double) {
+TEST_CASE_TEMPLATE("malformed extended XYZ throws invalid_input naming the offending value", S, JT_SCALARS) {
   const std::string ok = valid_xyz;
   REQUIRE(parse_extended_xyz<S>(ok).size() == 3);
   const std::vector<bad_case> cases = {
@@ -149,16 +150,14 @@ TEST_CASE_TEMPLATE("malformed extended XYZ throws invalid_input naming the offen
 // The LAMMPS reader refuses an empty box extent; a Lattice whose cell vectors have length <= 0
 // along their own axis is the same malformed box and must be refused while the file is read,
 // not later by whoever builds a box from the record.
-TEST_CASE_TEMPLATE("an extended XYZ Lattice with a non-positive box length throws invalid_input", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("an extended XYZ Lattice with a non-positive box length throws invalid_input", S, JT_SCALARS) {
   const std::string ok = valid_xyz;
   CHECK_THROWS_AS(parse_extended_xyz<S>(replaced(ok, "Lattice=\"10 0 0", "Lattice=\"0 0 0"), "bad.xyz"), invalid_input);
   CHECK_THROWS_AS(parse_extended_xyz<S>(replaced(ok, "0 10 0 2.5 0 10\"", "0 -10 0 2.5 0 10\""), "bad.xyz"),
                   invalid_input);
 }
 
-TEST_CASE_TEMPLATE("an extended XYZ file cut short anywhere before its last value throws invalid_input", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("an extended XYZ file cut short anywhere before its last value throws invalid_input", S, JT_SCALARS) {
   for (int dim : {2, 3}) {
     const auto r = dim == 2 ? hard_record<2, S>(record_sizes::pd, 4, S(0.7), 13)
                             : hard_record<3, S>(record_sizes::bd, 4, S(7.3), 14);
@@ -183,7 +182,7 @@ TEST_CASE_TEMPLATE("an extended XYZ file cut short anywhere before its last valu
   }
 }
 
-TEST_CASE_TEMPLATE("a failed extended XYZ write throws and leaves no file behind", S, double, long double) {
+TEST_CASE_TEMPLATE("a failed extended XYZ write throws and leaves no file behind", S, JT_SCALARS) {
   const auto r = hard_record<2, S>(record_sizes::pd, 10, S(0.1), 9);
   scratch_dir dir;
   CHECK_THROWS_WITH_AS(write_extended_xyz(dir.file("no-such-dir/out.xyz"), r), doctest::Contains("no-such-dir"),

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -60,7 +61,7 @@ void check_cg_descends(O& objective, const Conv& conv, S& first, S& last) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("cg never raises the energy beyond its rounding across accepted iterations", S, double, long double) {
+TEST_CASE_TEMPLATE("cg never raises the energy beyond its rounding across accepted iterations", S, JT_SCALARS) {
   const double tol = force_tolerance<S>();
   auto p = random_bd_packing<S>(64, S(0.70), 11);
   S first = 0, last = 0;
@@ -77,7 +78,7 @@ TEST_CASE_TEMPLATE("cg never raises the energy beyond its rounding across accept
   CHECK(last < first);
 }
 
-TEST_CASE_TEMPLATE("cg never raises the enthalpy beyond its rounding across accepted iterations", S, double, long double) {
+TEST_CASE_TEMPLATE("cg never raises the enthalpy beyond its rounding across accepted iterations", S, JT_SCALARS) {
   const double tol = force_tolerance<S>();
   auto relaxed = random_bd_packing<S>(64, S(0.70), 11);
   {

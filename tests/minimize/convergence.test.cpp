@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <limits>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -45,13 +46,12 @@ static_assert(ConvergencePolicy<all_of<max_force_below, pressure_within>, fixed_
 
 template <class S>
 S up(S v) {
-  return std::nextafter(v, std::numeric_limits<S>::infinity());
+  return jt::nextafter(v, std::numeric_limits<S>::infinity());
 }
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("max_force_below bounds the largest force component, sign ignored, bound included", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("max_force_below bounds the largest force component, sign ignored, bound included", S, JT_SCALARS) {
   fixed_objective<S> o(10);
   const S tol = S(1e-14);
   o.f.setConstant(S(0.5e-14));
@@ -68,8 +68,7 @@ TEST_CASE_TEMPLATE("max_force_below bounds the largest force component, sign ign
   CHECK(max_force_below{}.balance_threshold() == 1e-14);
 }
 
-TEST_CASE_TEMPLATE("rms_force_below bounds sqrt(mean f_ik^2), so one large component among many can pass it", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("rms_force_below bounds sqrt(mean f_ik^2), so one large component among many can pass it", S, JT_SCALARS) {
   fixed_objective<S> o(1000);
   // every component +/- c: the rms is c
   for (Eigen::Index k = 0; k < o.f.size(); ++k) o.f.data()[k] = (k % 3 ? 1 : -1) * S(0.9e-14);
@@ -85,7 +84,7 @@ TEST_CASE_TEMPLATE("rms_force_below bounds sqrt(mean f_ik^2), so one large compo
 }
 
 TEST_CASE_TEMPLATE("balanced_fraction_above counts particles with |f_i| <= threshold and needs strictly more than the fraction",
-                   S, double, long double) {
+                   S, JT_SCALARS) {
   const balanced_fraction_above paper;
   CHECK(paper.threshold == 1e-14);  // the paper's FIRE criterion
   CHECK(paper.fraction == 0.995);
@@ -112,7 +111,7 @@ TEST_CASE_TEMPLATE("balanced_fraction_above counts particles with |f_i| <= thres
   CHECK_FALSE(balanced_fraction_above{1e-14, 0.5}(o));
 }
 
-TEST_CASE_TEMPLATE("pressure_within bounds |P - P*| / P* strictly", S, double, long double) {
+TEST_CASE_TEMPLATE("pressure_within bounds |P - P*| / P* strictly", S, JT_SCALARS) {
   fixed_objective<S> o(4);
   CHECK(pressure_within{}.tolerance == 1e-4);
   o.p_err = S(0.99e-4);
@@ -127,8 +126,7 @@ TEST_CASE_TEMPLATE("pressure_within bounds |P - P*| / P* strictly", S, double, l
   CHECK(pressure_within{1e-300}(e));
 }
 
-TEST_CASE_TEMPLATE("all_of holds exactly when every policy holds and reports the first policy's threshold", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("all_of holds exactly when every policy holds and reports the first policy's threshold", S, JT_SCALARS) {
   fixed_objective<S> o(100);
   const auto both = all_of{max_force_below{1e-14}, pressure_within{1e-4}};
   CHECK(both.balance_threshold() == 1e-14);
@@ -157,7 +155,7 @@ TEST_CASE_TEMPLATE("all_of holds exactly when every policy holds and reports the
   CHECK_FALSE(three(o));
 }
 
-TEST_CASE_TEMPLATE("measure_residual copies the policies' measures into the result", S, double, long double) {
+TEST_CASE_TEMPLATE("measure_residual copies the policies' measures into the result", S, JT_SCALARS) {
   fixed_objective<S> o(4);
   o.f << 3, 0, 0, 0,  //
       0, -4, 0, 0,    //
@@ -168,7 +166,7 @@ TEST_CASE_TEMPLATE("measure_residual copies the policies' measures into the resu
   minimize_result<S> r;
   measure_residual(o, max_force_below{3.5}, r);
   CHECK(r.max_force == 4);
-  CHECK(r.rms_force == doctest::Approx(std::sqrt(25.0 / 12.0)).epsilon(1e-15));
+  CHECK(r.rms_force == doctest::Approx(jt::sqrt(25.0 / 12.0)).epsilon(1e-15));
   CHECK(r.balanced_fraction == 0.75);  // particle 1 has |f| = 4 > 3.5
   CHECK(r.pressure_error == S(0.25));
   CHECK(r.force_evaluations == 2);
@@ -177,8 +175,7 @@ TEST_CASE_TEMPLATE("measure_residual copies the policies' measures into the resu
   CHECK(r.balanced_fraction == 0.5);
 }
 
-TEST_CASE_TEMPLATE("the energy objective hands the policies the particle forces of two overlapping spheres", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("the energy objective hands the policies the particle forces of two overlapping spheres", S, JT_SCALARS) {
   // unit spheres at r = 0.5 along x: |f| = eps / D (1 - r / D) = 1/2 on each, along x
   scene<harmonic<S>, monodisperse<S>, periodic_box<3, S>, all_pairs> sc(harmonic<S>{}, {}, periodic_box<3, S>::cube(1000));
   positions_t<3, S> x(3, 2);
@@ -190,8 +187,8 @@ TEST_CASE_TEMPLATE("the energy objective hands the policies the particle forces 
   CHECK(o.particle_forces()(0, 1) == doctest::Approx(0.5).epsilon(1e-15));
   CHECK(max_force_below{0.5}(o));
   CHECK_FALSE(max_force_below{0.4999}(o));
-  CHECK(rms_force_below{0.5 / std::sqrt(3.0) + 1e-12}(o));
-  CHECK_FALSE(rms_force_below{0.5 / std::sqrt(3.0) - 1e-12}(o));
+  CHECK(rms_force_below{0.5 / jt::sqrt(3.0) + 1e-12}(o));
+  CHECK_FALSE(rms_force_below{0.5 / jt::sqrt(3.0) - 1e-12}(o));
   CHECK_FALSE(balanced_fraction_above{0.4999, 0.0}(o));
   CHECK(balanced_fraction_above{0.5 + 1e-12, 0.5}(o));
 }

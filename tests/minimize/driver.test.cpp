@@ -13,6 +13,7 @@
 #include <limits>
 #include <string>
 #include <type_traits>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -46,7 +47,7 @@ bool same_bits(const X& a, const X& b) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("a non-finite position makes every minimizer return non_finite without evaluating", S, double, long double) {
+TEST_CASE_TEMPLATE("a non-finite position makes every minimizer return non_finite without evaluating", S, JT_SCALARS) {
   const auto start = random_bd_packing<S>(32, S(0.80), 3);
   for (int which = 0; which < 3; ++which) {
     for_each_minimizer([&](auto minimizer) {
@@ -73,7 +74,7 @@ TEST_CASE_TEMPLATE("a non-finite position makes every minimizer return non_finit
 }
 
 TEST_CASE_TEMPLATE("a non-finite volume coordinate of a constant-pressure state gives non_finite without evaluating", S,
-                   double, long double) {
+                   JT_SCALARS) {
   for (int which = 0; which < 3; ++which) {
     for_each_minimizer([&](auto minimizer) {
       const std::string name = minimizer.name();

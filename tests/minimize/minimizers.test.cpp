@@ -19,6 +19,7 @@
 #include <numbers>
 #include <string>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -61,7 +62,7 @@ void check_result_fields(Scene& sc, const typename Scene::positions_type& x, con
 }  // namespace
 
 TEST_CASE_TEMPLATE("fire, fire2 and cg bring one perturbed jammed packing to tolerance and to the same minimum", S,
-                   double, long double) {
+                   JT_SCALARS) {
   const double tol = force_tolerance<S>();
   for (index_type n : {64, 128, 256}) {
     CAPTURE(n);
@@ -109,8 +110,7 @@ TEST_CASE_TEMPLATE("fire, fire2 and cg bring one perturbed jammed packing to tol
   }
 }
 
-TEST_CASE_TEMPLATE("an unjammed packing relaxes to zero energy, pressure and shear stress and ends converged", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("an unjammed packing relaxes to zero energy, pressure and shear stress and ends converged", S, JT_SCALARS) {
   const index_type n = 64;
   const auto start = random_bd_packing<S>(n, S(0.50), 5);
   for_each_minimizer([&](auto minimizer) {
@@ -148,7 +148,7 @@ using mono_scene = scene<harmonic<S>, monodisperse<S>, periodic_box<Dim, S>, all
 }  // namespace
 
 TEST_CASE_TEMPLATE("two overlapping spheres end at contact, apart along their line of centres about a fixed midpoint", S,
-                   double, long double) {
+                   JT_SCALARS) {
   using std::abs;
   using std::sqrt;
   const S tol = S(force_tolerance<S>());
@@ -180,7 +180,7 @@ TEST_CASE_TEMPLATE("two overlapping spheres end at contact, apart along their li
 }
 
 TEST_CASE_TEMPLATE("three collinear overlapping spheres: the middle one stays exactly in place, both gaps open to contact",
-                   S, double, long double) {
+                   S, JT_SCALARS) {
   const S tol = S(force_tolerance<S>());
   for_each_minimizer([&](auto minimizer) {
     const std::string name = minimizer.name();
@@ -211,7 +211,7 @@ TEST_CASE_TEMPLATE("three collinear overlapping spheres: the middle one stays ex
 }
 
 TEST_CASE_TEMPLATE("a perturbed compressed triangular crystal returns to the lattice energy and pressure known in closed form",
-                   S, double, long double) {
+                   S, JT_SCALARS) {
   // nx x ny triangular lattice of unit disks at spacing a = 0.9 in a periodic box of
   // nx a by ny a sqrt(3)/2: each disk overlaps its six neighbours by 1 - a, so
   //   U = 3N (1 - a)^2 / 2,   P = (1 / 2V) sum_pairs f r = sqrt(3) (1 - a) / a,

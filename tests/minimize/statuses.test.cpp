@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <string>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -31,7 +32,7 @@ void for_each_minimizer(long max_iterations, F&& f) {
 }  // namespace
 
 TEST_CASE_TEMPLATE("a minimizer stopped by max_iterations reports iteration_limit after exactly that many iterations", S,
-                   double, long double) {
+                   JT_SCALARS) {
   const auto start = random_bd_packing<S>(64, S(0.70), 2);
   for_each_minimizer(3, [&](auto minimizer) {
     const std::string name = minimizer.name();
@@ -50,7 +51,7 @@ TEST_CASE_TEMPLATE("a minimizer stopped by max_iterations reports iteration_limi
   });
 }
 
-TEST_CASE_TEMPLATE("coinciding centres give non_finite, not a result that looks converged", S, double, long double) {
+TEST_CASE_TEMPLATE("coinciding centres give non_finite, not a result that looks converged", S, JT_SCALARS) {
   auto start = random_bd_packing<S>(64, S(0.70), 2);
   start.x.col(9) = start.x.col(4);  // r = 0 exactly: the pair force direction d / r is 0 / 0
   for_each_minimizer(1000000, [&](auto minimizer) {
@@ -68,7 +69,7 @@ TEST_CASE_TEMPLATE("coinciding centres give non_finite, not a result that looks 
 }
 
 TEST_CASE_TEMPLATE("a tolerance below the round-off floor ends stalled, with the floor's residual above the tolerance", S,
-                   double, long double) {
+                   JT_SCALARS) {
   // relaxed first to the reachable tolerance, then asked for 1e-20 (double) / 1e-23 (long
   // double): no state of this packing has forces that small
   auto relaxed = random_bd_packing<S>(64, S(0.70), 2);

@@ -17,6 +17,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -52,7 +53,7 @@ inline std::vector<Eigen::Index> sample_coordinates(Eigen::Index n) {
 }  // namespace
 
 TEST_CASE_TEMPLATE("energy_objective: the state is the positions in place, the value the energy, the forces -dU/dq", S,
-                   double, long double) {
+                   JT_SCALARS) {
   using std::abs;
   auto p = sheared_packing<S>();
   energy_objective o(p.scene, p.x);
@@ -81,8 +82,7 @@ TEST_CASE_TEMPLATE("energy_objective: the state is the positions in place, the v
   CHECK(o.value_rounding() < S(1e-6) * o.value());
 }
 
-TEST_CASE_TEMPLATE("enthalpy_objective: H = U + P* V, and evaluate leaves the box and positions at the state", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("enthalpy_objective: H = U + P* V, and evaluate leaves the box and positions at the state", S, JT_SCALARS) {
   using std::abs;
   using std::exp;
   using std::sqrt;
@@ -123,7 +123,7 @@ TEST_CASE_TEMPLATE("enthalpy_objective: H = U + P* V, and evaluate leaves the bo
 }
 
 TEST_CASE_TEMPLATE("enthalpy_objective: generalized forces are -dH/dq, and volume_derivative is dH/dlnV = V (P* - P)", S,
-                   double, long double) {
+                   JT_SCALARS) {
   using std::abs;
   using std::sqrt;
   auto p = sheared_packing<S>();
@@ -154,8 +154,7 @@ TEST_CASE_TEMPLATE("enthalpy_objective: generalized forces are -dH/dq, and volum
   }
 }
 
-TEST_CASE_TEMPLATE("a target pressure that is not finite and positive is rejected with invalid_input naming it", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("a target pressure that is not finite and positive is rejected with invalid_input naming it", S, JT_SCALARS) {
   auto p = sheared_packing<S>();
   auto message = [&](S target) {
     try {

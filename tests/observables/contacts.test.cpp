@@ -17,6 +17,7 @@
 #include <set>
 #include <utility>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -157,12 +158,12 @@ std::set<std::pair<index_type, index_type>> contact_set(Scene& s, const X& x) {
 // neighbours: 3 contacts, rigid in 2D); disk 7 touches ring disks 1 and 2 and disk 8, which
 // touches nothing else (8 is a rattler, then 7 is); disk 9 is alone; disks 10 and 11 touch each
 // other only, across the x boundary.
-TEST_CASE_TEMPLATE("contacts, rattlers and Z_NR of a hand-built 2D cluster, through a scene", S, double, long double) {
+TEST_CASE_TEMPLATE("contacts, rattlers and Z_NR of a hand-built 2D cluster, through a scene", S, JT_SCALARS) {
   using std::cos;
   using std::sin;
   using std::sqrt;
   const S a = S(0.98);
-  const S pi = std::numbers::pi_v<S>;
+  const S pi = jampack::pi<S>();
   positions_t<2, S> x(2, 12);
   x.col(0) = vector_t<2, S>(0, 0);
   for (int k = 0; k < 6; ++k) x.col(1 + k) = a * vector_t<2, S>(cos(k * pi / 3), sin(k * pi / 3));
@@ -193,7 +194,7 @@ TEST_CASE_TEMPLATE("contacts, rattlers and Z_NR of a hand-built 2D cluster, thro
 // and the 12 vertices of a cuboctahedron of edge a (each vertex touches the centre and 4
 // vertices: 5 contacts); sphere 13 sits on a square face and touches its 4 vertices (d + 1 = 4:
 // not a rattler); sphere 14 sits on a triangular face and touches its 3 vertices (d: a rattler).
-TEST_CASE_TEMPLATE("contacts, rattlers and Z_NR of a hand-built 3D cluster, through a scene", S, double, long double) {
+TEST_CASE_TEMPLATE("contacts, rattlers and Z_NR of a hand-built 3D cluster, through a scene", S, JT_SCALARS) {
   using std::sqrt;
   const S a = S(0.98);
   const S c = a / sqrt(S(2));

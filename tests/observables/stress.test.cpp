@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -225,7 +226,7 @@ void check_cluster_stress() {
   using std::abs;
   const index_type n = Dim == 3 ? 24 : 16;
   const S box_length = 40;
-  scene s(harmonic<S>{}, bidisperse<S>(n), periodic_box<Dim, S>::cube(S(std::pow(40.0, Dim))), all_pairs{});
+  scene s(harmonic<S>{}, bidisperse<S>(n), periodic_box<Dim, S>::cube(S(jt::pow(40.0, Dim))), all_pairs{});
   REQUIRE(s.box().lengths()[0] == doctest::Approx(40.0));
   const positions_t<Dim, S> x = cluster<Dim, S>(n, 5, box_length);
   positions_t<Dim, S> f;
@@ -269,7 +270,7 @@ void check_cluster_stress() {
 }  // namespace
 
 TEST_CASE_TEMPLATE("every stress component of an isolated cluster is (1/V) dU/d(epsilon_ab): sigma is symmetric", S,
-                   double, long double) {
+                   JT_SCALARS) {
   check_cluster_stress<2, S>();
   check_cluster_stress<3, S>();
 }

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jampack;
 
@@ -224,7 +225,7 @@ TEST_CASE_TEMPLATE("E ~ delta^alpha: energies at two overlaps are in the ratio (
   }
 }
 
-TEST_CASE_TEMPLATE("power_law with alpha = 2 is harmonic and with alpha = 5/2 is hertzian", S, double, long double) {
+TEST_CASE_TEMPLATE("power_law with alpha = 2 is harmonic and with alpha = 5/2 is hertzian", S, JT_SCALARS) {
   const harmonic<S> h2{S(3)};
   const power_law<S> p2{S(3), S(2)};
   const hertzian<S> h52{S(3)};

@@ -20,6 +20,7 @@
 #include <limits>
 #include <string>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -37,7 +38,7 @@ packing<S> relaxed_packing(index_type n, std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE_TEMPLATE("small strains of a jammed packing follow the elastic branch, and shearing back returns the start", S,
-                   double, long double) {
+                   JT_SCALARS) {
   using std::abs;
   const double tol = force_tolerance<S>();
   const max_force_below conv{tol};
@@ -96,8 +97,7 @@ TEST_CASE_TEMPLATE("small strains of a jammed packing follow the elastic branch,
   CHECK(abs(back.shear_stress - start.shear_stress) < S(1e-6) * g_fit * S(1e-5));
 }
 
-TEST_CASE_TEMPLATE("a cyclic shear of amplitude 1e-4 is reversible: the first cycle is absorbing", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("a cyclic shear of amplitude 1e-4 is reversible: the first cycle is absorbing", S, JT_SCALARS) {
   conjugate_gradient cg;
   auto p = relaxed_packing<S>(64, 5);
   const positions_t<3, S> x0 = p.x;
@@ -126,8 +126,7 @@ TEST_CASE_TEMPLATE("a cyclic shear of amplitude 1e-4 is reversible: the first cy
   CHECK(max_displacement(p.scene.box(), p.x, x0, rattlers) <= out.last_cycle_displacement);
 }
 
-TEST_CASE_TEMPLATE("a packing at the absorbing state of a cyclic shear returns to itself after one more cycle", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("a packing at the absorbing state of a cyclic shear returns to itself after one more cycle", S, JT_SCALARS) {
   conjugate_gradient cg;
   const max_force_below conv{force_tolerance<S>()};
   auto p = relaxed_packing<S>(64, 4);
@@ -159,7 +158,7 @@ TEST_CASE_TEMPLATE("a packing at the absorbing state of a cyclic shear returns t
 }
 
 TEST_CASE_TEMPLATE("gamma_stress and gamma_isostatic are the first strains past the stress threshold and Z_NR = 2d", S,
-                   double, long double) {
+                   JT_SCALARS) {
   conjugate_gradient cg;
   const max_force_below conv{force_tolerance<S>()};
   auto jammed = relaxed_packing<S>(64, 3);
@@ -209,7 +208,7 @@ TEST_CASE_TEMPLATE("gamma_stress and gamma_isostatic are the first strains past 
   CHECK(none.last.observed.shear_stress == 0);
 }
 
-TEST_CASE_TEMPLATE("aqs_shear lands exactly on gamma_0 + k dgamma at every step", S, double, long double) {
+TEST_CASE_TEMPLATE("aqs_shear lands exactly on gamma_0 + k dgamma at every step", S, JT_SCALARS) {
   conjugate_gradient cg;
   auto p = relaxed_packing<S>(64, 2);
   const S gamma0 = S(0.3);

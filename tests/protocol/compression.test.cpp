@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -42,8 +43,7 @@ S ulps(S n) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("set_packing_fraction lands on phi and scales every separation by (phi_0 / phi)^(1/d)", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("set_packing_fraction lands on phi and scales every separation by (phi_0 / phi)^(1/d)", S, JT_SCALARS) {
   using std::pow;
   auto p = random_bd_packing<S>(64, S(0.60), 1);
   affine_shear(p.scene.box(), p.x, S(0.2));  // the shear strain is kept
@@ -63,7 +63,7 @@ TEST_CASE_TEMPLATE("set_packing_fraction lands on phi and scales every separatio
   CHECK(worst <= ulps(S(64)));
 }
 
-TEST_CASE_TEMPLATE("rapid_quench sets phi exactly and relaxes the energy there", S, double, long double) {
+TEST_CASE_TEMPLATE("rapid_quench sets phi exactly and relaxes the energy there", S, JT_SCALARS) {
   auto p = random_bd_packing<S>(64, S(0.50), 2);
   conjugate_gradient cg;
   const auto rec = rapid_quench(p.scene, p.x, cg, max_force_below{force_tolerance<S>()}, S(0.70));
@@ -75,8 +75,7 @@ TEST_CASE_TEMPLATE("rapid_quench sets phi exactly and relaxes the energy there",
   CHECK(relative(rec.observed.energy, p.scene.energy(p.x)) <= ulps(S(64)));
 }
 
-TEST_CASE_TEMPLATE("isotropic_compression lands on phi_target exactly and the pressure rises every step", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("isotropic_compression lands on phi_target exactly and the pressure rises every step", S, JT_SCALARS) {
   conjugate_gradient cg;
   const max_force_below conv{force_tolerance<S>()};
   // a quench from a random start is fragile (its first compression steps rearrange it and can
@@ -111,7 +110,7 @@ TEST_CASE_TEMPLATE("isotropic_compression lands on phi_target exactly and the pr
   CHECK(d_half / d_full < S(0.7));
 }
 
-TEST_CASE_TEMPLATE("remove_overlaps leaves no overlap at exactly the requested phi", S, double, long double) {
+TEST_CASE_TEMPLATE("remove_overlaps leaves no overlap at exactly the requested phi", S, JT_SCALARS) {
   conjugate_gradient cg;
   const max_force_below conv{force_tolerance<S>()};
   {

@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -48,7 +49,7 @@ packing<S> relaxed_packing(index_type n, S phi, std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("the enthalpy minimum has P = P* and dH/dlnV = 0, for P* from 1e-5 to 1e-1", S, double, long double) {
+TEST_CASE_TEMPLATE("the enthalpy minimum has P = P* and dH/dlnV = 0, for P* from 1e-5 to 1e-1", S, JT_SCALARS) {
   using std::abs;
   auto start = relaxed_packing<S>(64, S(0.70), 3);
   const S p_start = measure(start.scene, start.x).pressure;
@@ -75,8 +76,7 @@ TEST_CASE_TEMPLATE("the enthalpy minimum has P = P* and dH/dlnV = 0, for P* from
   }
 }
 
-TEST_CASE_TEMPLATE("the constant-pressure minimum at P* is a constant-volume minimum with pressure P*", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("the constant-pressure minimum at P* is a constant-volume minimum with pressure P*", S, JT_SCALARS) {
   const double tol = force_tolerance<S>();
   auto p = relaxed_packing<S>(64, S(0.70), 3);
   const S target = S(1e-3);
@@ -115,7 +115,7 @@ TEST_CASE_TEMPLATE("the constant-pressure minimum at P* is a constant-volume min
   CHECK(relative(rec.observed.pressure, target) < S(1e-4));
 }
 
-TEST_CASE_TEMPLATE("an unjammed packing at P* = 1e-6 compresses until it jams, isostatic", S, double, long double) {
+TEST_CASE_TEMPLATE("an unjammed packing at P* = 1e-6 compresses until it jams, isostatic", S, JT_SCALARS) {
   // 32 spheres keep this fast (the compression from 0.5 to jamming is the slow part); the box
   // (L ~ 3.7 at phi 0.63) is still wider than twice the interaction range plus skin (3.0)
   auto p = relaxed_packing<S>(32, S(0.50), 1);
@@ -139,8 +139,7 @@ TEST_CASE_TEMPLATE("an unjammed packing at P* = 1e-6 compresses until it jams, i
   CHECK(c.z_nr < 6.3);
 }
 
-TEST_CASE_TEMPLATE("a pressure <= 0 is rejected with invalid_input naming the value, before anything moves", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("a pressure <= 0 is rejected with invalid_input naming the value, before anything moves", S, JT_SCALARS) {
   auto p = random_bd_packing<S>(64, S(0.70), 2);
   const auto x0 = p.x;
   const S v0 = p.scene.box().volume();
@@ -161,8 +160,7 @@ TEST_CASE_TEMPLATE("a pressure <= 0 is rejected with invalid_input naming the va
   CHECK(p.x.row(1) == x0.row(1));
 }
 
-TEST_CASE_TEMPLATE("constant-pressure AQS keeps P at P* at every step, with the imposed strain and box shape", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("constant-pressure AQS keeps P at P* at every step, with the imposed strain and box shape", S, JT_SCALARS) {
   auto p = relaxed_packing<S>(64, S(0.70), 3);
   const S target = S(1e-3);
   fire minimizer;

@@ -15,10 +15,11 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
-TEST_CASE_TEMPLATE("hard-sphere MC at phi = 0.363 never creates an overlap", S, double, long double) {
+TEST_CASE_TEMPLATE("hard-sphere MC at phi = 0.363 never creates an overlap", S, JT_SCALARS) {
   const index_type n = 100;
   auto p = random_bd_packing<S>(n, S(0.363), 4);
   conjugate_gradient cg;
@@ -47,7 +48,7 @@ TEST_CASE_TEMPLATE("hard-sphere MC at phi = 0.363 never creates an overlap", S, 
 }
 
 TEST_CASE_TEMPLATE("hard-sphere MC rejects an overlapping start, a step <= 0 and a box narrower than two diameters", S,
-                   double, long double) {
+                   JT_SCALARS) {
   periodic_box<3, S> box = periodic_box<3, S>::cube(125);
   const monodisperse<S> sizes;
   positions_t<3, S> x(3, 2);
@@ -78,7 +79,7 @@ inline double chi_square(const std::vector<long>& h, double lo, double hi, doubl
   long total = 0;
   for (long c : h) total += c;
   const double bins = double(h.size());
-  auto cdf = [&](double r) { return std::pow(r, power + 1) - std::pow(lo, power + 1); };
+  auto cdf = [&](double r) { return jt::pow(r, power + 1) - jt::pow(lo, power + 1); };
   double chi2 = 0;
   for (std::size_t b = 0; b < h.size(); ++b) {
     const double a = lo + (hi - lo) * double(b) / bins, c = lo + (hi - lo) * double(b + 1) / bins;
@@ -92,7 +93,7 @@ inline double chi_square(const std::vector<long>& h, double lo, double hi, doubl
 /// quantile z, by the Wilson-Hilferty cube-root approximation (within 1% for k >= 10).
 inline double chi_square_quantile(double k, double z) {
   const double s = 2.0 / (9.0 * k);
-  return k * std::pow(1 - s + z * std::sqrt(s), 3);
+  return k * jt::pow(1 - s + z * jt::sqrt(s), 3);
 }
 
 template <int Dim, class S>
@@ -131,8 +132,7 @@ void check_two_sphere_distance_law(double delta, int thin, long samples, std::ui
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("two hard spheres sample their distance with density r^(d-1): detailed balance, 2D and 3D", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("two hard spheres sample their distance with density r^(d-1): detailed balance, 2D and 3D", S, JT_SCALARS) {
   // delta = L/2 proposes a point uniform over the whole cell, so successive samples are nearly
   // independent (only refusals repeat a state); delta = 0.6 is a local move, thinned to one
   // sample per 10 sweeps

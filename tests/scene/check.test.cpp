@@ -10,11 +10,12 @@
 
 #include <cmath>
 #include <limits>
+#include "support/scalars.hpp"
 
 using namespace jt;
 
 TEST_CASE_TEMPLATE("scene::check rejects N < 2, sizes for another N and non-finite coordinates, naming the value", S,
-                   double, long double) {
+                   JT_SCALARS) {
   scene s(harmonic<S>{}, bidisperse<S>(20), lees_edwards_box<3, S>::cube(S(1000), S(0.2)), verlet_list<3, S>(S(0.2)));
   positions_t<3, S> x = random_positions(s.box(), 20, 1);
   CHECK_NOTHROW(s.check(x));
@@ -64,8 +65,7 @@ void check_width_limit(S skin, S limit_length) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("a box narrower than twice the interaction range plus skin throws invalid_input", S, double,
-                   long double) {
+TEST_CASE_TEMPLATE("a box narrower than twice the interaction range plus skin throws invalid_input", S, JT_SCALARS) {
   using std::sqrt;
   const S reach = S(1.4) + S(0.3);  // bidisperse<S> large diameter, as the scene sees it
   // periodic: the width is the side; sheared: the narrowest width over all tilts, l / sqrt(5/4)

@@ -1,10 +1,11 @@
 // The force on every particle is minus the gradient of the energy: central differences of U in
 // every coordinate, for each potential x dimension x dispersity x boundary, at strains 0, 0.3,
-// 0.49, 0.51 (either side of the tilt flip at 1/2) and 7.3, in double and long double.
+// 0.49, 0.51 (either side of the tilt flip at 1/2) and 7.3, in double, long double and quad.
 
 #include <doctest/doctest.h>
 
 #include "support/cases.hpp"
+#include "support/scalars.hpp"
 
 using namespace jt;
 
@@ -43,7 +44,7 @@ void check_forces_against_energy(typename Case::scalar strain) {
 
 TEST_CASE_TEMPLATE("force equals minus the central-difference gradient of the energy", Case,
                    JT_CASES_FOR(2, double), JT_CASES_FOR(3, double), JT_CASES_FOR(2, long double),
-                   JT_CASES_FOR(3, long double)) {
+                   JT_CASES_FOR(3, long double) JT_AND_QUAD(JT_CASES_FOR, 2) JT_AND_QUAD(JT_CASES_FOR, 3)) {
   using S = typename Case::scalar;
   if constexpr (Case::shearable) {
     for (S strain : {S(0), S(0.3), S(0.49), S(0.51), S(7.3)}) {
@@ -56,7 +57,7 @@ TEST_CASE_TEMPLATE("force equals minus the central-difference gradient of the en
 }
 
 TEST_CASE_TEMPLATE("forces sum to zero (Newton's third law, compensated to round-off)", Case,
-                   JT_CASES_FOR(3, double), JT_CASES_FOR(2, long double)) {
+                   JT_CASES_FOR(3, double), JT_CASES_FOR(2, long double) JT_AND_QUAD(JT_CASES_FOR, 3)) {
   using S = typename Case::scalar;
   fixture<Case> fx(128, S(0.8), 3, S(0.37));
   positions_t<Case::dim, S> f;

@@ -2,6 +2,7 @@
 // Shared fixtures for the test suite: scenes of every policy combination on random overlapping
 // configurations, and finite-difference helpers.
 
+#include "scalars.hpp"
 #include <jampack/jampack.hpp>
 
 #include <cmath>

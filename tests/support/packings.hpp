@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include "scalars.hpp"
 #include <jampack/jampack.hpp>
 
 #include <algorithm>
@@ -38,17 +39,21 @@ packing<S, Dim> random_bd_packing(index_type n, S phi, std::uint64_t seed) {
 }
 
 /// The max-force tolerance each precision reaches on N <= 256 packings at phi ~ 0.7: the paper's
-/// 1e-14 in double (a few ulps of the largest contact force, ~1e-2, times N), and 1e-17 in x87
-/// long double, whose epsilon is 2048 times smaller.
+/// 1e-14 in double (a few ulps of the largest contact force, ~1e-2, times N), 1e-17 in x87
+/// long double, whose epsilon is 2048 times smaller, and 1e-28 in quad (epsilon 1.9e-34).
 template <class S>
 double force_tolerance() {
-  return std::is_same_v<S, double> ? 1e-14 : 1e-17;
+  if constexpr (std::is_same_v<S, double>) return 1e-14;
+  else if constexpr (std::is_same_v<S, long double>) return 1e-17;
+  else return 1e-28;
 }
 
 /// A tolerance below the round-off floor of each precision (forces cannot get there).
 template <class S>
 double unreachable_tolerance() {
-  return std::is_same_v<S, double> ? 1e-20 : 1e-23;
+  if constexpr (std::is_same_v<S, double>) return 1e-20;
+  else if constexpr (std::is_same_v<S, long double>) return 1e-23;
+  else return 1e-40;
 }
 
 /// Largest minimum-image distance |a_i - b_i| over the particles i that `skip` does not mark.

@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include "scalars.hpp"
 #include <jampack/jampack.hpp>
 
 #include <atomic>
@@ -74,10 +75,13 @@ configuration_record<S> hard_record(record_sizes kind, index_type n, S strain, s
   const lees_edwards_box<Dim, S> box(l, strain);
   positions_t<Dim, S> x(Dim, n);
   for (index_type i = 0; i < n; ++i)
-    for (int k = 0; k < Dim; ++k)  // two draws: the low bits of a long double are random too
-      x(k, i) = (S(gen.uniform()) + S(gen.uniform()) * S(0x1p-53)) * l[k] * S(1.2) - S(0.1) * l[k];
+    for (int k = 0; k < Dim; ++k) {  // two draws: the low bits of a long double are random too
+      S u = S(gen.uniform()) + S(gen.uniform()) * S(0x1p-53);
+      if constexpr (std::numeric_limits<S>::digits > 106) u += S(gen.uniform()) * S(0x1p-106);  // and quad's
+      x(k, i) = u * l[k] * S(1.2) - S(0.1) * l[k];
+    }
   using lim = std::numeric_limits<S>;
-  const S special[] = {-S(0), lim::denorm_min(), -lim::min(), std::nextafter(S(1), S(2)), std::nextafter(S(1), S(0)),
+  const S special[] = {-S(0), lim::denorm_min(), -lim::min(), jt::nextafter(S(1), S(2)), jt::nextafter(S(1), S(0)),
                        S(-12345.678901234567890123L), S(1e30L) / S(3)};
   int s = 0;
   for (index_type i = 0; i < n && s < 7; ++i)

@@ -3,7 +3,6 @@
 /// Orthorhombic periodic box.
 
 #include <cmath>
-#include <numbers>
 
 #include "../core/error.hpp"
 #include "concepts.hpp"

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <concepts>
 #include <limits>
+#include <numbers>
 #include <type_traits>
 
 namespace jampack {
@@ -35,6 +36,18 @@ constexpr const char* scalar_name() {
   else if constexpr (std::is_same_v<T, long double>) return "long-double";
   else if constexpr (std::is_same_v<T, float>) return "float";
   else return "other";
+}
+
+/// pi in S: std::numbers for the standard floating types, which it is defined for only; acos(-1)
+/// by unqualified call for a class type (libquadmath's acosq(-1) is pi correctly rounded).
+template <class S>
+constexpr S pi() {
+  if constexpr (std::is_floating_point_v<S>) {
+    return std::numbers::pi_v<S>;
+  } else {
+    using std::acos;
+    return acos(S(-1));
+  }
 }
 
 namespace detail {

@@ -14,11 +14,11 @@
 #include <istream>
 #include <iterator>
 #include <limits>
-#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "../observables/packing_fraction.hpp"
 #include "detail/text.hpp"
 #include "record.hpp"
 
@@ -44,8 +44,7 @@ std::string lammps_data_text(const configuration_record<S>& r) {
   o << "Atoms # sphere\n\n";
   for (index_type i = 0; i < r.size(); ++i) {
     const S d = r.diameters[static_cast<std::size_t>(i)];
-    const S pi = std::numbers::pi_v<S>;
-    const S vol = r.dim == 3 ? pi / S(6) * d * d * d : pi / S(4) * d * d;
+    const S vol = r.dim == 3 ? sphere_volume<3>(d) : sphere_volume<2>(d);
     o << (i + 1) << " " << r.types[static_cast<std::size_t>(i)] << " " << format_scalar(d) << " "
       << format_scalar(S(1) / vol);
     for (int k = 0; k < 3; ++k)

@@ -2,7 +2,7 @@
 /// \file
 /// Packing fraction phi = (1/V) sum_i v_d(D_i / 2), v_3(R) = 4 pi R^3 / 3, v_2(R) = pi R^2.
 
-#include <numbers>
+#include "../core/scalar.hpp"
 
 #include "../core/compensated_sum.hpp"
 #include "../dispersity/concepts.hpp"
@@ -12,7 +12,7 @@ namespace jampack {
 /// Volume (area in 2D) of a sphere (disk) of diameter D.
 template <int Dim, class S>
 constexpr S sphere_volume(S diameter) noexcept {
-  const S pi = std::numbers::pi_v<S>;
+  const S pi = jampack::pi<S>();
   if constexpr (Dim == 3) return pi / S(6) * diameter * diameter * diameter;
   else return pi / S(4) * diameter * diameter;
 }

@@ -21,10 +21,12 @@ struct pair_eval {
 
 /// A pair potential with finite range: what the scene's loops call. `evaluate(r, D)` is called
 /// only for 0 < r < cutoff(D); the loop skips every pair beyond the cutoff before the square
-/// root, so outside the range the potential is exactly zero. `name()` labels summaries.
+/// root, so outside the range the potential is exactly zero. `name()` labels summaries. A
+/// potential is plain data: trivially copyable, unless its scalar itself is not (quad).
 template <class P>
 concept PairPotential =
-    std::is_trivially_copyable_v<P> && RealScalar<typename P::scalar_type> &&
+    (std::is_trivially_copyable_v<P> || !std::is_trivially_copyable_v<typename P::scalar_type>) &&
+    RealScalar<typename P::scalar_type> &&
     requires(const P& p, typename P::scalar_type r, typename P::scalar_type d) {
       { p.evaluate(r, d) } -> std::same_as<pair_eval<typename P::scalar_type>>;
       { p.cutoff(d) } -> std::same_as<typename P::scalar_type>;

@@ -185,7 +185,7 @@ template <class Scene, class M, class Conv, class E = constant_volume, class Obs
   for (long c = 1; c <= p.cycles; ++c) {
     const typename Scene::positions_type start = x;
     bool failed = false;
-    for (const S g : path) {
+    for (const S& g : path) {
       auto rec = aqs_step(scene, x, minimizer, conv, gamma0 + g, ensemble);
       rec.step = ++step;
       detail::accumulate(out, rec, p.stress_threshold);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <istream>
@@ -46,9 +47,14 @@ bool parse_scalar(const std::string& token, S& out) {
   if constexpr (std::is_same_v<S, float>) out = std::strtof(begin, &end);
   else if constexpr (std::is_same_v<S, double>) out = std::strtod(begin, &end);
   else if constexpr (std::is_same_v<S, long double>) out = std::strtold(begin, &end);
-  else {  // quad and other class types: their stream extraction is exact
+  else {  // quad and other class types: their stream extraction is exact (Boost's float128
+          // reads with strtoflt128), and may throw on a malformed token instead of failing
     std::istringstream in(token);
-    in >> out;
+    try {
+      in >> out;
+    } catch (const std::exception&) {
+      return false;
+    }
     return !in.fail() && in.peek() == std::char_traits<char>::eof();
   }
   return end == begin + token.size();

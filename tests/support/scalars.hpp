@@ -1,0 +1,42 @@
+#pragma once
+// The scalars the physics tests run with: double and long double, and quad where the build
+// has it (JAMPACK_QUAD: the tests link jampack::quad, which defines JAMPACK_HAS_QUAD).
+// jt::sqrt, jt::fabs, ... are the math functions for every test scalar: std's overloads and,
+// for quad, Boost's (a std:: qualified call never finds those).
+
+#include <jampack/core/scalar.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <type_traits>
+
+#ifdef JAMPACK_HAS_QUAD
+#include <jampack/core/quad.hpp>
+#define JT_SCALARS double, long double, jampack::quad
+/// `, CASES(D, jampack::quad)` where the build has quad, else nothing: appended to a list of
+/// test cases written for double and long double.
+#define JT_AND_QUAD(CASES, D) , CASES(D, jampack::quad)
+#else
+#define JT_SCALARS double, long double
+#define JT_AND_QUAD(CASES, D)
+#endif
+
+namespace jt {
+using std::abs, std::fabs, std::sqrt, std::cbrt, std::pow, std::hypot, std::floor, std::round, std::nearbyint,
+    std::trunc, std::ldexp, std::nextafter, std::isnan, std::isinf, std::isfinite;
+#ifdef JAMPACK_HAS_QUAD
+using boost::multiprecision::abs, boost::multiprecision::fabs, boost::multiprecision::sqrt, boost::multiprecision::cbrt,
+    boost::multiprecision::pow, boost::multiprecision::hypot, boost::multiprecision::floor, boost::multiprecision::round,
+    boost::multiprecision::nearbyint, boost::multiprecision::trunc, boost::multiprecision::ldexp,
+    boost::multiprecision::nextafter, boost::multiprecision::isnan, boost::multiprecision::isinf,
+    boost::multiprecision::isfinite;
+#endif
+
+/// The S nearest to a decimal literal: strtod, strtold, or the class type's string constructor.
+template <class S>
+S decimal(const char* text) {
+  if constexpr (std::is_same_v<S, double>) return std::strtod(text, nullptr);
+  else if constexpr (std::is_same_v<S, long double>) return std::strtold(text, nullptr);
+  else return S(text);
+}
+}  // namespace jt
