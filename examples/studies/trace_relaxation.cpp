@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
         ("input", tools::po::value<std::string>()->required(), "relaxed configuration")
         ("dgamma", tools::po::value<double>()->default_value(1e-4), "affine shear step before the relaxation")
         ("potential", tools::po::value<std::string>()->default_value("harmonic"), "harmonic | hertzian")
-        ("precision", tools::po::value<std::string>()->default_value("double"), "double | long-double")
+        ("precision", tools::po::value<std::string>()->default_value("double"), tools::precision_choices)
         ("csv", tools::po::value<std::string>()->required(), "trace output");
     tools::add_minimizer_options(desc);
     tools::po::variables_map vm;

@@ -5,6 +5,9 @@
 
 #include <boost/program_options.hpp>
 #include <jampack/jampack.hpp>
+#ifdef JAMPACK_HAS_QUAD
+#include <jampack/core/quad.hpp>
+#endif
 
 #include <cmath>
 #include <exception>
@@ -74,6 +77,15 @@ void summary(const std::string& key, const T& value) {
   std::cout << key << ": " << out.str() << "\n";
 }
 
+/// The scalars --precision offers. Quad (a build with JAMPACK_QUAD) runs the harmonic potential
+/// only: each potential in quad adds two more instantiations of a program's whole body (2D, 3D)
+/// in software arithmetic, the slowest part of the programs' build.
+#ifdef JAMPACK_HAS_QUAD
+inline constexpr const char* precision_choices = "double | long-double | quad (quad: harmonic only)";
+#else
+inline constexpr const char* precision_choices = "double | long-double (quad: a build with JAMPACK_QUAD)";
+#endif
+
 /// Calls body.template operator()<Dim, S, Pot>() for the run-time choices.
 template <class Body>
 int dispatch(int dim, const std::string& precision, const std::string& potential, Body&& body) {
@@ -85,7 +97,14 @@ int dispatch(int dim, const std::string& precision, const std::string& potential
   auto by_precision = [&]<int Dim>() -> int {
     if (precision == "double") return by_potential.template operator()<Dim, double>();
     if (precision == "long-double") return by_potential.template operator()<Dim, long double>();
-    jampack::detail::throw_invalid("--precision is '", precision, "'; choose double or long-double");
+#ifdef JAMPACK_HAS_QUAD
+    if (precision == "quad") {
+      if (potential != "harmonic")
+        jampack::detail::throw_invalid("--potential is '", potential, "'; --precision quad runs the harmonic potential only");
+      return body.template operator()<Dim, jampack::quad, jampack::harmonic<jampack::quad>>();
+    }
+#endif
+    jampack::detail::throw_invalid("--precision is '", precision, "'; choose ", precision_choices);
   };
   if (dim == 2) return by_precision.template operator()<2>();
   if (dim == 3) return by_precision.template operator()<3>();

@@ -1,6 +1,6 @@
 // jampack-measure: energy, pressure, stress tensor, contacts, Z and Z_NR of a configuration.
 //
-//   jampack-measure --input packing.data [--potential harmonic|hertzian] [--precision double|long-double]
+//   jampack-measure --input packing.data [--potential harmonic|hertzian] [--precision double|long-double|quad]
 
 #include "cli.hpp"
 
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     desc.add_options()("help,h", "show this help")
         ("input", tools::po::value<std::string>()->required(), "configuration (.data LAMMPS, .xyz extended XYZ)")
         ("potential", tools::po::value<std::string>()->default_value("harmonic"), "harmonic | hertzian")
-        ("precision", tools::po::value<std::string>()->default_value("double"), "double | long-double");
+        ("precision", tools::po::value<std::string>()->default_value("double"), tools::precision_choices);
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "jampack-measure: observables of a configuration")) return 0;
     const auto& input = vm["input"].as<std::string>();

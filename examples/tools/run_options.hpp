@@ -22,7 +22,7 @@ inline void add_start_options(po::options_description& desc, double default_phi 
       ("seed", po::value<std::uint64_t>()->default_value(1), "without --input: random seed")
       ("dim", po::value<int>()->default_value(3), "without --input: dimension (2 or 3)")
       ("potential", po::value<std::string>()->default_value("harmonic"), "harmonic | hertzian")
-      ("precision", po::value<std::string>()->default_value("double"), "double | long-double")
+      ("precision", po::value<std::string>()->default_value("double"), precision_choices)
       ("skin", po::value<double>()->default_value(0.1), "Verlet-list skin (length units)");
 }
 

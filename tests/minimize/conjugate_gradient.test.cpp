@@ -78,7 +78,8 @@ TEST_CASE_TEMPLATE("cg never raises the energy beyond its rounding across accept
   CHECK(last < first);
 }
 
-TEST_CASE_TEMPLATE("cg never raises the enthalpy beyond its rounding across accepted iterations", S, JT_SCALARS) {
+// not quad: three constant-pressure relaxations to quad's tolerance take 25 s (the energy case runs it)
+TEST_CASE_TEMPLATE("cg never raises the enthalpy beyond its rounding across accepted iterations", S, JT_SCALARS_NOT_QUAD) {
   const double tol = force_tolerance<S>();
   auto relaxed = random_bd_packing<S>(64, S(0.70), 11);
   {

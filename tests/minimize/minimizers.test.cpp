@@ -61,8 +61,9 @@ void check_result_fields(Scene& sc, const typename Scene::positions_type& x, con
 
 }  // namespace
 
+// not quad: three relaxations of N = 128 to quad's tolerance take over three minutes
 TEST_CASE_TEMPLATE("fire, fire2 and cg bring one perturbed jammed packing to tolerance and to the same minimum", S,
-                   JT_SCALARS) {
+                   JT_SCALARS_NOT_QUAD) {
   const double tol = force_tolerance<S>();
   for (index_type n : {64, 128, 256}) {
     CAPTURE(n);

@@ -68,8 +68,9 @@ TEST_CASE_TEMPLATE("coinciding centres give non_finite, not a result that looks 
   });
 }
 
+// not quad: reaching quad's floor by three minimizers takes minutes (docs/stability.md measures it)
 TEST_CASE_TEMPLATE("a tolerance below the round-off floor ends stalled, with the floor's residual above the tolerance", S,
-                   JT_SCALARS) {
+                   JT_SCALARS_NOT_QUAD) {
   // relaxed first to the reachable tolerance, then asked for 1e-20 (double) / 1e-23 (long
   // double): no state of this packing has forces that small
   auto relaxed = random_bd_packing<S>(64, S(0.70), 2);

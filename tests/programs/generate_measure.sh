@@ -28,6 +28,18 @@ for key in pressure energy stress_xz; do
     "$(awk -v a="$(value_of $key m.txt)" -v b="$(value_of $key ml.txt)" 'BEGIN { d = (a - b) / (b < 0 ? -b : b); print d < 0 ? -d : d }')" "v < 1e-11"
 done
 
+# quad (a build with JAMPACK_QUAD): the same observables as long double, to long double's round-off;
+# quad runs the harmonic potential only and says so for another
+if "$BIN/jampack-measure" --help | grep -q "quad (quad: harmonic only)"; then
+  "$BIN/jampack-measure" --input p.data --precision quad > mq.txt || { echo "measure quad failed"; exit 1; }
+  [ "$(value_of precision mq.txt)" = quad ] && echo "ok: quad" || { echo "FAIL: quad precision line"; failures=$((failures + 1)); }
+  for key in pressure energy stress_xz; do
+    check "$key long double vs quad (relative)" \
+      "$(awk -v a="$(value_of $key ml.txt)" -v b="$(value_of $key mq.txt)" 'BEGIN { d = (a - b) / (b < 0 ? -b : b); print d < 0 ? -d : d }')" "v < 1e-15"
+  done
+  expect_fail "harmonic potential only" - "$BIN/jampack-measure" --input p.data --precision quad --potential hertzian
+fi
+
 # 2D polydisperse, extended XYZ
 "$BIN/jampack-generate" --dim 2 --sizes pd --N 300 --phi 0.85 --seed 4 --output q.xyz > /dev/null || { echo "generate 2D failed"; exit 1; }
 "$BIN/jampack-measure" --input q.xyz > q.txt || { echo "measure 2D failed"; exit 1; }

@@ -37,8 +37,9 @@ packing<S> relaxed_packing(index_type n, std::uint64_t seed) {
 
 }  // namespace
 
+// not quad: tens of AQS relaxations of N = 128 take minutes in software arithmetic
 TEST_CASE_TEMPLATE("small strains of a jammed packing follow the elastic branch, and shearing back returns the start", S,
-                   JT_SCALARS) {
+                   JT_SCALARS_NOT_QUAD) {
   using std::abs;
   const double tol = force_tolerance<S>();
   const max_force_below conv{tol};
@@ -97,7 +98,8 @@ TEST_CASE_TEMPLATE("small strains of a jammed packing follow the elastic branch,
   CHECK(abs(back.shear_stress - start.shear_stress) < S(1e-6) * g_fit * S(1e-5));
 }
 
-TEST_CASE_TEMPLATE("a cyclic shear of amplitude 1e-4 is reversible: the first cycle is absorbing", S, JT_SCALARS) {
+// not quad: tens of AQS relaxations of N = 128 take minutes in software arithmetic
+TEST_CASE_TEMPLATE("a cyclic shear of amplitude 1e-4 is reversible: the first cycle is absorbing", S, JT_SCALARS_NOT_QUAD) {
   conjugate_gradient cg;
   auto p = relaxed_packing<S>(64, 5);
   const positions_t<3, S> x0 = p.x;
@@ -126,7 +128,8 @@ TEST_CASE_TEMPLATE("a cyclic shear of amplitude 1e-4 is reversible: the first cy
   CHECK(max_displacement(p.scene.box(), p.x, x0, rattlers) <= out.last_cycle_displacement);
 }
 
-TEST_CASE_TEMPLATE("a packing at the absorbing state of a cyclic shear returns to itself after one more cycle", S, JT_SCALARS) {
+// not quad: tens of AQS relaxations of N = 128 take minutes in software arithmetic
+TEST_CASE_TEMPLATE("a packing at the absorbing state of a cyclic shear returns to itself after one more cycle", S, JT_SCALARS_NOT_QUAD) {
   conjugate_gradient cg;
   const max_force_below conv{force_tolerance<S>()};
   auto p = relaxed_packing<S>(64, 4);
@@ -157,8 +160,9 @@ TEST_CASE_TEMPLATE("a packing at the absorbing state of a cyclic shear returns t
   CHECK(farthest > S(1e-2));  // it did move: the return is not a packing standing still
 }
 
+// not quad: tens of AQS relaxations of N = 128 take minutes in software arithmetic
 TEST_CASE_TEMPLATE("gamma_stress and gamma_isostatic are the first strains past the stress threshold and Z_NR = 2d", S,
-                   JT_SCALARS) {
+                   JT_SCALARS_NOT_QUAD) {
   conjugate_gradient cg;
   const max_force_below conv{force_tolerance<S>()};
   auto jammed = relaxed_packing<S>(64, 3);

@@ -75,7 +75,8 @@ TEST_CASE_TEMPLATE("rapid_quench sets phi exactly and relaxes the energy there",
   CHECK(relative(rec.observed.energy, p.scene.energy(p.x)) <= ulps(S(64)));
 }
 
-TEST_CASE_TEMPLATE("isotropic_compression lands on phi_target exactly and the pressure rises every step", S, JT_SCALARS) {
+// not quad: a compression of many relaxations takes over a minute in software arithmetic
+TEST_CASE_TEMPLATE("isotropic_compression lands on phi_target exactly and the pressure rises every step", S, JT_SCALARS_NOT_QUAD) {
   conjugate_gradient cg;
   const max_force_below conv{force_tolerance<S>()};
   // a quench from a random start is fragile (its first compression steps rearrange it and can

@@ -49,7 +49,8 @@ packing<S> relaxed_packing(index_type n, S phi, std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("the enthalpy minimum has P = P* and dH/dlnV = 0, for P* from 1e-5 to 1e-1", S, JT_SCALARS) {
+// not quad: several constant-pressure relaxations of N >= 64 to quad's tolerance take minutes in software arithmetic
+TEST_CASE_TEMPLATE("the enthalpy minimum has P = P* and dH/dlnV = 0, for P* from 1e-5 to 1e-1", S, JT_SCALARS_NOT_QUAD) {
   using std::abs;
   auto start = relaxed_packing<S>(64, S(0.70), 3);
   const S p_start = measure(start.scene, start.x).pressure;
@@ -76,7 +77,8 @@ TEST_CASE_TEMPLATE("the enthalpy minimum has P = P* and dH/dlnV = 0, for P* from
   }
 }
 
-TEST_CASE_TEMPLATE("the constant-pressure minimum at P* is a constant-volume minimum with pressure P*", S, JT_SCALARS) {
+// not quad: several constant-pressure relaxations of N >= 64 to quad's tolerance take minutes in software arithmetic
+TEST_CASE_TEMPLATE("the constant-pressure minimum at P* is a constant-volume minimum with pressure P*", S, JT_SCALARS_NOT_QUAD) {
   const double tol = force_tolerance<S>();
   auto p = relaxed_packing<S>(64, S(0.70), 3);
   const S target = S(1e-3);
@@ -115,7 +117,8 @@ TEST_CASE_TEMPLATE("the constant-pressure minimum at P* is a constant-volume min
   CHECK(relative(rec.observed.pressure, target) < S(1e-4));
 }
 
-TEST_CASE_TEMPLATE("an unjammed packing at P* = 1e-6 compresses until it jams, isostatic", S, JT_SCALARS) {
+// not quad: several constant-pressure relaxations of N >= 64 to quad's tolerance take minutes in software arithmetic
+TEST_CASE_TEMPLATE("an unjammed packing at P* = 1e-6 compresses until it jams, isostatic", S, JT_SCALARS_NOT_QUAD) {
   // 32 spheres keep this fast (the compression from 0.5 to jamming is the slow part); the box
   // (L ~ 3.7 at phi 0.63) is still wider than twice the interaction range plus skin (3.0)
   auto p = relaxed_packing<S>(32, S(0.50), 1);
@@ -160,7 +163,8 @@ TEST_CASE_TEMPLATE("a pressure <= 0 is rejected with invalid_input naming the va
   CHECK(p.x.row(1) == x0.row(1));
 }
 
-TEST_CASE_TEMPLATE("constant-pressure AQS keeps P at P* at every step, with the imposed strain and box shape", S, JT_SCALARS) {
+// not quad: several constant-pressure relaxations of N >= 64 to quad's tolerance take minutes in software arithmetic
+TEST_CASE_TEMPLATE("constant-pressure AQS keeps P at P* at every step, with the imposed strain and box shape", S, JT_SCALARS_NOT_QUAD) {
   auto p = relaxed_packing<S>(64, S(0.70), 3);
   const S target = S(1e-3);
   fire minimizer;

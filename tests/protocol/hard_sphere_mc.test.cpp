@@ -19,7 +19,8 @@
 
 using namespace jt;
 
-TEST_CASE_TEMPLATE("hard-sphere MC at phi = 0.363 never creates an overlap", S, JT_SCALARS) {
+// not quad: the MC sampling takes 25-40 s in software arithmetic
+TEST_CASE_TEMPLATE("hard-sphere MC at phi = 0.363 never creates an overlap", S, JT_SCALARS_NOT_QUAD) {
   const index_type n = 100;
   auto p = random_bd_packing<S>(n, S(0.363), 4);
   conjugate_gradient cg;
@@ -132,7 +133,8 @@ void check_two_sphere_distance_law(double delta, int thin, long samples, std::ui
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("two hard spheres sample their distance with density r^(d-1): detailed balance, 2D and 3D", S, JT_SCALARS) {
+// not quad: the MC sampling takes 25-40 s in software arithmetic
+TEST_CASE_TEMPLATE("two hard spheres sample their distance with density r^(d-1): detailed balance, 2D and 3D", S, JT_SCALARS_NOT_QUAD) {
   // delta = L/2 proposes a point uniform over the whole cell, so successive samples are nearly
   // independent (only refusals repeat a state); delta = 0.6 is a local move, thinned to one
   // sample per 10 sweeps

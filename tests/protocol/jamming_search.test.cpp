@@ -49,8 +49,9 @@ const prepared<S>& prepared_at_jamming() {
 
 }  // namespace
 
+// not quad: a search is hundreds of minimizations, minutes in software arithmetic
 TEST_CASE_TEMPLATE("fire and cg find the same phi_J, within the bracket, from one unjammed start just below jamming", S,
-                   JT_SCALARS) {
+                   JT_SCALARS_NOT_QUAD) {
   const auto& prep = prepared_at_jamming<S>();
   REQUIRE(prep.search.status == jamming_status::converged);
   // Below jamming the minimum of an unjammed packing is degenerate (any E = 0 state will do),
@@ -89,8 +90,9 @@ TEST_CASE_TEMPLATE("fire and cg find the same phi_J, within the bracket, from on
   CHECK(by_cg.phi_j <= prep.search.phi_jammed + S(1e-7));
 }
 
+// not quad: a search is hundreds of minimizations, minutes in software arithmetic
 TEST_CASE_TEMPLATE("the packing at phi_J is unjammed and the bracket's jammed end is jammed and mechanically stable", S,
-                   JT_SCALARS) {
+                   JT_SCALARS_NOT_QUAD) {
   const auto& prep = prepared_at_jamming<S>();
   REQUIRE(prep.search.status == jamming_status::converged);
   const S n = 64;
@@ -138,7 +140,8 @@ TEST_CASE("phi_J of a 3D BD packing of 256 spheres lies in [0.63, 0.66]") {
   CHECK(r.energy_per_particle_jammed > 1e-16);
 }
 
-TEST_CASE_TEMPLATE("the jamming search is deterministic: the same start gives the same result to the bit", S, JT_SCALARS) {
+// not quad: a search is hundreds of minimizations, minutes in software arithmetic
+TEST_CASE_TEMPLATE("the jamming search is deterministic: the same start gives the same result to the bit", S, JT_SCALARS_NOT_QUAD) {
   // from 2e-5 below the prepared packing's phi_J, bisection and final cycle included
   const auto& prep = prepared_at_jamming<S>();
   auto start = prep.at_phi_j;

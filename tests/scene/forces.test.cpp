@@ -1,6 +1,7 @@
 // The force on every particle is minus the gradient of the energy: central differences of U in
 // every coordinate, for each potential x dimension x dispersity x boundary, at strains 0, 0.3,
-// 0.49, 0.51 (either side of the tilt flip at 1/2) and 7.3, in double, long double and quad.
+// 0.49, 0.51 (either side of the tilt flip at 1/2) and 7.3, in double and long double, and in quad
+// in 3D (2D too would double the 17 s quad takes in software arithmetic).
 
 #include <doctest/doctest.h>
 
@@ -44,7 +45,7 @@ void check_forces_against_energy(typename Case::scalar strain) {
 
 TEST_CASE_TEMPLATE("force equals minus the central-difference gradient of the energy", Case,
                    JT_CASES_FOR(2, double), JT_CASES_FOR(3, double), JT_CASES_FOR(2, long double),
-                   JT_CASES_FOR(3, long double) JT_AND_QUAD(JT_CASES_FOR, 2) JT_AND_QUAD(JT_CASES_FOR, 3)) {
+                   JT_CASES_FOR(3, long double) JT_AND_QUAD(JT_CASES_FOR, 3)) {
   using S = typename Case::scalar;
   if constexpr (Case::shearable) {
     for (S strain : {S(0), S(0.3), S(0.49), S(0.51), S(7.3)}) {

@@ -21,6 +21,10 @@
 #define JT_AND_QUAD(CASES, D)
 #endif
 
+/// double and long double only: for the named tests where quad's software arithmetic would take
+/// minutes (each says why); quad runs the rest.
+#define JT_SCALARS_NOT_QUAD double, long double
+
 namespace jt {
 using std::abs, std::fabs, std::sqrt, std::cbrt, std::pow, std::hypot, std::floor, std::round, std::nearbyint,
     std::trunc, std::ldexp, std::nextafter, std::isnan, std::isinf, std::isfinite;
