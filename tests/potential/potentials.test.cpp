@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "support/scalars.hpp"
 
 using namespace jampack;
 
@@ -257,7 +258,7 @@ void check_same_law(const A& a, const B& b, S tol) {
     }
 }
 
-TEST_CASE_TEMPLATE("power_law with alpha = 2 is harmonic and with alpha = 5/2 is hertzian", S, double, long double) {
+TEST_CASE_TEMPLATE("power_law with alpha = 2 is harmonic and with alpha = 5/2 is hertzian", S, JT_SCALARS) {
   // the energy prefactor epsilon / alpha: 1/2 and 2/5 in the scalar's own precision
   check_same_law(harmonic<S>{S(3)}, power_law<S>{S(3), S(2)}, 16 * eps<S>());
   check_same_law(hertzian<S>{S(3)}, power_law<S>{S(3), S(5) / S(2)}, 16 * eps<S>());
