@@ -19,6 +19,7 @@ TEST_CASE("pi<S>() is pi correctly rounded in double and long double") {
 #ifdef JAMPACK_HAS_QUAD
 
 #include <jampack/core/random.hpp>
+#include <jampack/io/checkpoint.hpp>
 #include <jampack/io/detail/text.hpp>
 
 #include <cstring>
@@ -71,6 +72,19 @@ TEST_CASE("quad prints with 36 significant digits and reads back to the same 128
   quad bad;
   CHECK_FALSE(jampack::detail::parse_scalar("1.5.2", bad));
   CHECK_FALSE(jampack::detail::parse_scalar("0.5x", bad));
+}
+
+TEST_CASE("a quad in a checkpoint reads back to the same 128 bits") {
+  for (const quad v : {quad(1) / 3, -quad(2) / 7, std::numeric_limits<quad>::min(), std::numeric_limits<quad>::max()}) {
+    const std::string text = jampack::detail::exact_text(v);
+    CAPTURE(text);
+    quad back;
+    REQUIRE(jampack::detail::parse_exact(text, back));
+    CHECK(same_bits(back, v));
+  }
+  quad bad;
+  CHECK_FALSE(jampack::detail::parse_exact(std::string("dec:0.5x"), bad));
+  CHECK_FALSE(jampack::detail::parse_exact(std::string("0x1p-2"), bad));
 }
 
 TEST_CASE("round_nearest and floor_fast of quad are round half away from zero and floor") {

@@ -34,6 +34,8 @@
 
 #include "../core/atomic_file.hpp"
 #include "../core/error.hpp"
+#include "../core/scalar.hpp"
+#include "detail/text.hpp"
 
 namespace jampack {
 
@@ -58,15 +60,17 @@ inline std::string hex64(std::uint64_t v) {
 }
 
 /// One scalar as text that reads back to the same bits: hexfloat for float, double and long
-/// double, the object's bytes in hex for any other trivially copyable scalar.
+/// double, the object's bytes in hex for any other trivially copyable scalar, max_digits10
+/// decimal digits for a class scalar (quad: 36, which read back to the same 128 bits).
 template <class S>
 std::string exact_text(S v) {
   if constexpr (std::is_floating_point_v<S>) {
     std::ostringstream o;
     o << std::hexfloat << v;
     return o.str();
+  } else if constexpr (!std::is_trivially_copyable_v<S>) {  // a class scalar (quad): max_digits10 round-trips
+    return "dec:" + format_scalar(v);
   } else {
-    static_assert(std::is_trivially_copyable_v<S>, "a checkpointed scalar must be trivially copyable");
     unsigned char bytes[sizeof(S)];
     std::memcpy(bytes, &v, sizeof(S));
     std::string out = "raw:";
@@ -89,6 +93,8 @@ bool parse_exact(const std::string& text, S& v) {
     else if constexpr (std::is_same_v<S, double>) v = std::strtod(text.c_str(), &end);
     else v = std::strtold(text.c_str(), &end);
     return end == text.c_str() + text.size();
+  } else if constexpr (!std::is_trivially_copyable_v<S>) {
+    return text.compare(0, 4, "dec:") == 0 && parse_scalar(text.substr(4), v);
   } else {
     if (text.size() != 4 + 2 * sizeof(S) || text.compare(0, 4, "raw:") != 0) return false;
     unsigned char bytes[sizeof(S)];
@@ -121,7 +127,7 @@ class checkpoint {
   }
   /// An integer or bool in decimal, a scalar to the bit (detail::exact_text).
   template <class T>
-    requires std::is_arithmetic_v<T> || std::is_trivially_copyable_v<T>
+    requires std::is_arithmetic_v<T> || std::is_trivially_copyable_v<T> || RealScalar<T>
   void put_value(const std::string& key, T v) {
     if constexpr (std::is_same_v<T, bool>) put(key, v ? "1" : "0");
     else if constexpr (std::is_integral_v<T>) put(key, std::to_string(v));
