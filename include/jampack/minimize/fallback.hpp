@@ -3,9 +3,11 @@
 /// A minimizer that continues, with a second rule, where the first one stalls. CG's line search
 /// can stall short of its tolerance where the landscape is not smooth on the scale of a step:
 /// just above unjamming, where contacts open and close along the line (the energy is piecewise
-/// quadratic), and on the enthalpy near its round-off floor. FIRE's inertia walks over such
-/// kinks. The change is never silent: the result's `fallbacks` says that it happened, its
-/// iterations and evaluations are those of both runs, and its name stays the first rule's.
+/// quadratic), and on the enthalpy near its round-off floor. FIRE's inertia can walk over such
+/// kinks, but it is no cure: in one BD jamming search (N = 500, seed 11) both of CG's stalls,
+/// just below phi_J, were continued by FIRE, which then ran to its iteration limit. The change
+/// is never silent: the result's `fallbacks` says that it happened, its iterations and
+/// evaluations are those of both runs, and its name stays the first rule's.
 ///
 /// \code
 ///   auto cg = jampack::with_fallback(jampack::conjugate_gradient{}, jampack::fire{});
