@@ -14,7 +14,9 @@ cd "$(dirname "$0")/.."
 jobs=${JOBS:-2}
 start=$(date +%s)
 
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DJAMPACK_SANITIZE=ON \
+# JAMPACK_QUAD=OFF: the quad cases run in the release suite; in software arithmetic at -O1 under
+# ASan they would take a large part of CI's time for code paths the double cases cover.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DJAMPACK_SANITIZE=ON -DJAMPACK_QUAD=OFF \
   -DJAMPACK_BUILD_EXAMPLES=OFF -DJAMPACK_BUILD_BENCHMARKS=OFF > /dev/null
 cmake --build build-asan -j"$jobs"
 built=$(date +%s)
