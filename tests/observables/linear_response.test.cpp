@@ -73,14 +73,6 @@ void check_hessian_against_forces(Pot pot) {
   CHECK((h.h * shift).cwiseAbs().maxCoeff() < S(100) * std::numeric_limits<S>::epsilon());
 }
 
-/// A 3D BD packing at phi = 0.70 relaxed by CG to the precision's tolerance.
-template <class S>
-packing<S> relaxed_packing(index_type n, std::uint64_t seed) {
-  auto p = random_bd_packing<S>(n, S(0.70), seed);
-  conjugate_gradient cg;
-  REQUIRE(relax(p.scene, p.x, cg, max_force_below{force_tolerance<S>()}).relaxation.converged());
-  return p;
-}
 
 }  // namespace
 

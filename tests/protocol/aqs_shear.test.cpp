@@ -24,19 +24,6 @@
 
 using namespace jt;
 
-namespace {
-
-/// A 3D BD packing at phi = 0.70 relaxed by CG to the precision's tolerance.
-template <class S>
-packing<S> relaxed_packing(index_type n, std::uint64_t seed) {
-  auto p = random_bd_packing<S>(n, S(0.70), seed);
-  conjugate_gradient cg;
-  REQUIRE(relax(p.scene, p.x, cg, max_force_below{force_tolerance<S>()}).relaxation.converged());
-  return p;
-}
-
-}  // namespace
-
 // not quad: tens of AQS relaxations of N = 128 take minutes in software arithmetic
 TEST_CASE_TEMPLATE("small strains of a jammed packing follow the elastic branch, and shearing back returns the start", S,
                    JT_SCALARS_NOT_QUAD) {

@@ -48,6 +48,15 @@ double force_tolerance() {
   else return 1e-28;
 }
 
+/// A 3D BD packing of n spheres at phi = 0.70, relaxed by CG to the precision's tolerance.
+template <class S>
+packing<S> relaxed_packing(index_type n, std::uint64_t seed) {
+  auto p = random_bd_packing<S>(n, S(0.70), seed);
+  conjugate_gradient cg;
+  REQUIRE(relax(p.scene, p.x, cg, max_force_below{force_tolerance<S>()}).relaxation.converged());
+  return p;
+}
+
 /// A tolerance below the round-off floor of each precision (forces cannot get there).
 template <class S>
 double unreachable_tolerance() {
