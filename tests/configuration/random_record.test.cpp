@@ -52,8 +52,9 @@ void check_record(int dim, const std::string& name, S phi) {
     CHECK(*distinct.rbegin() / *distinct.begin() == doctest::Approx(1.4).epsilon(1e-15));
   }
   if (name == "pd") CHECK(distinct.size() == std::size_t(n));
-  const long double got = record_packing_fraction(r);
-  CHECK(jt::fabs(got / (long double)phi - 1) < 16 * std::numeric_limits<S>::epsilon());
+  const long double got = record_packing_fraction(r);  // the oracle is long double: its epsilon bounds quad's check
+  const long double eps = std::max((long double)std::numeric_limits<S>::epsilon(), std::numeric_limits<long double>::epsilon());
+  CHECK(jt::fabs(got / (long double)phi - 1) < 16 * eps);
   bool inside = true;
   for (index_type i = 0; i < n; ++i)
     for (int k = 0; k < dim; ++k) {
