@@ -4,6 +4,7 @@
 #include "observables/contacts.hpp"
 #include "observables/force_floor.hpp"
 #include "observables/packing_fraction.hpp"
+#include "observables/sample_average.hpp"
 #include "observables/series.hpp"
 #include "observables/snapshot.hpp"
 #include "observables/steady_state.hpp"
