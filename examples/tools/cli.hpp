@@ -16,6 +16,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <unistd.h>
 
@@ -81,6 +82,23 @@ inline void check_memory_for(long long n, const std::string& option = "--N") {
                                    " bytes a particle) and this machine has ", have / 1e9, " GB of memory");
 }
 
+namespace detail {
+inline std::string summary_prefix;  // set by summary_prefix_scope, read by summary
+}
+
+/// While alive, every summary key gets `prefix` in front (`sample_3_` + `phi`): one sample's
+/// lines of a run over several samples come from the same code as a single run's.
+class summary_prefix_scope {
+ public:
+  explicit summary_prefix_scope(std::string prefix) : m_old(std::exchange(detail::summary_prefix, std::move(prefix))) {}
+  ~summary_prefix_scope() { detail::summary_prefix = std::move(m_old); }
+  summary_prefix_scope(const summary_prefix_scope&) = delete;
+  summary_prefix_scope& operator=(const summary_prefix_scope&) = delete;
+
+ private:
+  std::string m_old;
+};
+
 /// One summary line `key: value`, full precision for scalars.
 template <class T>
 void summary(const std::string& key, const T& value) {
@@ -89,7 +107,7 @@ void summary(const std::string& key, const T& value) {
   if constexpr (std::is_same_v<T, bool>) out << (value ? "true" : "false");
   else if constexpr (std::is_integral_v<T> || std::is_convertible_v<T, std::string>) out << value;
   else out << static_cast<double>(value);
-  std::cout << key << ": " << out.str() << "\n";
+  std::cout << detail::summary_prefix << key << ": " << out.str() << "\n";
 }
 
 /// The scalars --precision offers. Quad (a build with JAMPACK_QUAD) runs the harmonic potential

@@ -4,11 +4,14 @@
 
 #include "cli.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <glob.h>
 
 namespace tools {
 
@@ -114,10 +117,24 @@ int with_minimizer(const po::variables_map& vm, Body&& body) {
   });
 }
 
-/// The start configuration in scalar S: the file named by --input, or a random packing of
-/// sample k (seed --seed + k).
+/// The files --inputs names (a shell pattern, e.g. 'dir/*.data'), sorted; refused when none
+/// matches.
+inline std::vector<std::string> input_files(const po::variables_map& vm) {
+  const auto pattern = vm["inputs"].as<std::string>();
+  glob_t found{};
+  const int rc = ::glob(pattern.c_str(), 0, nullptr, &found);
+  std::vector<std::string> files(found.gl_pathv, found.gl_pathv + (rc == 0 ? found.gl_pathc : 0));
+  ::globfree(&found);
+  if (files.empty()) jampack::detail::throw_invalid("--inputs '", pattern, "' matches no file");
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// The start configuration in scalar S: the file named by --input (or the k-th of --inputs), or
+/// a random packing of sample k (seed --seed + k).
 template <class S>
 jampack::configuration_record<S> start_record(const po::variables_map& vm, int k = 0) {
+  if (vm.count("inputs")) return jampack::read_configuration<S>(input_files(vm).at(std::size_t(k)));
   if (vm.count("input")) return jampack::read_configuration<S>(vm["input"].as<std::string>());
   return jampack::random_record<S>(vm["dim"].as<int>(), vm["sizes"].as<std::string>(), vm["N"].as<int>(),
                                    S(vm["phi"].as<double>()), vm["seed"].as<std::uint64_t>() + std::uint64_t(k));
@@ -125,6 +142,7 @@ jampack::configuration_record<S> start_record(const po::variables_map& vm, int k
 
 /// Dimension of the start: the file's header, or --dim.
 inline int start_dimension(const po::variables_map& vm) {
+  if (vm.count("inputs")) return jampack::configuration_dimension(input_files(vm).front());
   return vm.count("input") ? jampack::configuration_dimension(vm["input"].as<std::string>()) : vm["dim"].as<int>();
 }
 

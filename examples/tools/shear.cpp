@@ -6,9 +6,13 @@
 //   jampack-shear --sizes bd --N 500 --phi 0.645 --seed 2 --dgamma 1e-3 --gamma-max 0.3 --csv demo.csv
 //   jampack-shear --input packing.data --cyclic-amplitude 0.07 --cycles 20 --dgamma 1e-3
 //   jampack-shear --input annealed.data --ensemble pressure --pressure 1e-3 --gamma-max 1
+//   jampack-shear --samples 8 --N 500 --phi 0.62 --ensemble pressure --pressure 1e-4 --csv cp.csv
+//                 --average-csv cp_mean.csv       (8 random starts on threads, and their average)
+//   jampack-shear --inputs 'packings/*.data' --dgamma 1e-4 --gamma-max 0.3 --average-csv mean.csv
 //
 // The start (a file, or a random packing) is relaxed before the first step. One CSV row a step;
-// summary lines at the end; exit 1 when any relaxation failed to converge (after writing
+// summary lines at the end (sample_k_ in front of each sample's lines with several samples,
+// then the sample average: average_* over the last --steady-window); exit 1 when any relaxation failed to converge (after writing
 // everything it had), 2 on bad input.
 
 #include "checkpointing.hpp"
@@ -19,15 +23,29 @@ namespace {
 
 using namespace jampack;
 
+/// One shear run (one sample): what the summary and the averages need.
+template <int Dim, class S>
+struct shear_run {
+  aqs_result<Dim, S> out;
+  relax_record<Dim, S> first;
+  strain_series series;
+  std::string minimizer, kernel;
+  bool interrupted = false;
+  long particles = 0;
+};
+
+/// Sample k of `samples`: relax the start, shear it, write its CSV (_k inserted when samples > 1)
+/// and final configuration; checkpoints and signals as a single run.
 template <int Dim, class S, class Pot, class Ensemble>
-int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
-  constexpr bool at_pressure = !std::is_same_v<Ensemble, constant_volume>;
-  const auto record = tools::start_record<S>(vm);
-  return tools::with_start_scene<Dim, S, Pot>(vm, record, [&](auto& scene, auto& x) {
+shear_run<Dim, S> run_shear(const tools::po::variables_map& vm, const Ensemble& ensemble, int k, int samples) {
+  shear_run<Dim, S> run;
+  const auto record = tools::start_record<S>(vm, k);
+  auto file = [&](const char* key) { return sample_path(vm[key].as<std::string>(), k, samples); };
+  tools::with_start_scene<Dim, S, Pot>(vm, record, [&](auto& scene, auto& x) {
     const auto conv = tools::convergence_from(vm);  // the ensemble adds its pressure criterion
     const double amplitude = vm.count("cyclic-amplitude") ? vm["cyclic-amplitude"].as<double>() : 0.0;
     std::unique_ptr<atomic_file> csv;  // opened now (a bad path fails before any work), filled at the end
-    if (vm.count("csv")) csv = std::make_unique<atomic_file>(vm["csv"].as<std::string>());
+    if (vm.count("csv")) csv = std::make_unique<atomic_file>(file("csv"));
     std::ostringstream header;
     write_csv_header<Dim>(header);
     std::string rows = header.str();
@@ -37,10 +55,13 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
       rows += row.str();
     };
     tools::progress_line progress(vm["quiet"].as<bool>() ? INFINITY : 5);
-    strain_series series;
-    relax_record<Dim, S> first;
+    const std::string who = samples > 1 ? " sample " + std::to_string(k) : "";
+    auto& [out, first, series, minimizer_name, kernel_name, interrupted, particles] = run;
+    particles = long(particle_count(x));
     shear_state<Dim, S> state;
-    tools::run_checkpoint checkpoint(vm, tools::run_header<Dim, S>(vm, "jampack-shear", amplitude > 0 ? "aqs_cyclic" : "aqs_uniform", record));
+    auto cp_header = tools::run_header<Dim, S>(vm, "jampack-shear", amplitude > 0 ? "aqs_cyclic" : "aqs_uniform", record);
+    if (samples > 1) cp_header.emplace_back("sample", std::to_string(k));
+    tools::run_checkpoint checkpoint(vm, cp_header, k, samples);
     auto save = [&](jampack::checkpoint& cp) {
       save_scene(cp, "scene", scene, x);
       save_state(cp, "first", first);
@@ -49,6 +70,8 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
       cp.put("csv", rows);
     };
     return tools::with_minimizer(vm, [&](auto& minimizer) {
+      minimizer_name = minimizer.name();
+      kernel_name = scene.kernel_name();
       if (const auto cp = checkpoint.resume()) {
         load_scene(*cp, "scene", scene, x);
         load_state(*cp, "first", first);
@@ -63,13 +86,13 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
         add_row(r, progress.elapsed());
         series.add(r);
         progress.maybe([&](double t) {
-          std::fprintf(stderr, "[jampack-shear %.0fs] step %ld gamma %.6g sigma %.4g P %.4g Z_NR %.3f evals %ld %s\n", t,
+          std::fprintf(stderr, "[jampack-shear%s %.0fs] step %ld gamma %.6g sigma %.4g P %.4g Z_NR %.3f evals %ld %s\n", who.c_str(), t,
                        r.step, double(r.gamma), double(r.observed.shear_stress), double(r.observed.pressure),
                        r.observed.contacts.z_nr, r.relaxation.force_evaluations, to_string(r.relaxation.status));
         });
       };
       auto hook = [&](const auto&) { checkpoint.step(save); };
-      const bool interrupted = tools::run_interruptible([&] {
+      interrupted = tools::run_interruptible([&] {
         if (first.relaxation.converged() && amplitude > 0) {
           const cyclic_parameters p{vm["dgamma"].as<double>(), amplitude, vm["cycles"].as<long>(), vm["return-tolerance"].as<double>(),
                                     vm["stop-when-absorbed"].as<bool>(), true, vm["stress-threshold"].as<double>()};
@@ -80,7 +103,7 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
         }
         checkpoint.write(save);  // the finished run: a resume from it has nothing left to do
       });
-      aqs_result<Dim, S> out = state.result;
+      out = state.result;
       if (out.steps == 0) out.last = first;
       out.force_evaluations += first.relaxation.force_evaluations;
       out.max_force = std::max(out.max_force, first.relaxation.max_force);
@@ -89,36 +112,107 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
         csv->stream() << rows;
         csv->commit();
       }
-      if (vm.count("output") && !interrupted) tools::write_output(vm["output"].as<std::string>(), scene, x);
-      const auto& s = out.last.observed;
-      tools::summary("N", particle_count(x));
-      tools::summary("minimizer", minimizer.name());
-      tools::summary("precision", scalar_name<S>());
-      tools::summary("kernel", scene.kernel_name());
-      tools::summary("phi_initial", first.observed.phi);
-      tools::summary("ensemble", Ensemble::name());
-      tools::summary("gamma", out.last.gamma);
-      tools::summary("phi", s.phi);
-      if constexpr (at_pressure) tools::summary("dilation", first.observed.phi - s.phi);
-      if constexpr (at_pressure) tools::summary("pressure_error", out.last.relaxation.pressure_error);
-      tools::snapshot_summary(s, Dim);
-      if (!at_pressure && !std::isnan(double(out.gamma_stress))) tools::summary("gamma_j", out.gamma_stress);
-      if (!std::isnan(double(out.gamma_isostatic))) tools::summary("gamma_isostatic", out.gamma_isostatic);
-      if (amplitude > 0) tools::cyclic_summary(out);
-      if (amplitude == 0 && series.size() >= 10) {
-        const auto& g = series.gamma;
-        tools::steady_summary(series, vm.count("steady-from") ? vm["steady-from"].as<double>() : g.front() + (g.back() - g.front()) * 2 / 3, Dim);
-      }
-      tools::summary("steps", out.steps);
-      tools::summary("force_evals", out.force_evaluations);
-      if (out.fallbacks + first.relaxation.fallbacks) tools::summary("fallbacks", out.fallbacks + first.relaxation.fallbacks);
-      tools::summary("max_force", out.max_force);
-      tools::summary("wall_s", progress.elapsed());
-      tools::summary("status", interrupted ? "interrupted" : to_string(out.status));
-      if (interrupted) return tools::exit_interrupted;
-      return int(out.status == minimize_status::converged ? tools::exit_ok : tools::exit_failed);
+      if (vm.count("output") && !interrupted) tools::write_output(file("output"), scene, x);
+      return 0;
     });
   });
+  return run;
+}
+
+/// The summary lines of one run (prefixed sample_k_ by the caller for several samples).
+template <int Dim, class S, class Ensemble>
+void run_summary(const tools::po::variables_map& vm, const shear_run<Dim, S>& run, double wall_s) {
+  constexpr bool at_pressure = !std::is_same_v<Ensemble, constant_volume>;
+  const auto& [out, first, series, minimizer, kernel, interrupted, particles] = run;
+  const double amplitude = vm.count("cyclic-amplitude") ? vm["cyclic-amplitude"].as<double>() : 0.0;
+  const auto& s = out.last.observed;
+  tools::summary("N", particles);
+  tools::summary("minimizer", minimizer);
+  tools::summary("precision", scalar_name<S>());
+  tools::summary("kernel", kernel);
+  tools::summary("phi_initial", first.observed.phi);
+  tools::summary("ensemble", Ensemble::name());
+  tools::summary("gamma", out.last.gamma);
+  tools::summary("phi", s.phi);
+  if constexpr (at_pressure) tools::summary("dilation", first.observed.phi - s.phi);
+  if constexpr (at_pressure) tools::summary("pressure_error", out.last.relaxation.pressure_error);
+  tools::snapshot_summary(s, Dim);
+  if (!at_pressure && !std::isnan(double(out.gamma_stress))) tools::summary("gamma_j", out.gamma_stress);
+  if (!std::isnan(double(out.gamma_isostatic))) tools::summary("gamma_isostatic", out.gamma_isostatic);
+  if (amplitude > 0) tools::cyclic_summary(out);
+  if (amplitude == 0 && series.size() >= 10) {
+    const auto& g = series.gamma;
+    tools::steady_summary(series, vm.count("steady-from") ? vm["steady-from"].as<double>() : g.front() + (g.back() - g.front()) * 2 / 3, Dim);
+  }
+  tools::summary("steps", out.steps);
+  tools::summary("force_evals", out.force_evaluations);
+  if (out.fallbacks + first.relaxation.fallbacks) tools::summary("fallbacks", out.fallbacks + first.relaxation.fallbacks);
+  tools::summary("max_force", out.max_force);
+  tools::summary("wall_s", wall_s);
+  tools::summary("status", interrupted ? "interrupted" : to_string(out.status));
+}
+
+/// The sample average: `--average-csv` (mean and standard error at each strain) and the
+/// steady state of the averaged curve over the last --steady-window of strain.
+template <int Dim>
+void average_summary(const tools::po::variables_map& vm, const std::vector<strain_series>& runs, bool at_pressure) {
+  const auto avg = average_series(runs);
+  if (vm.count("average-csv")) {
+    atomic_file csv(vm["average-csv"].as<std::string>());
+    write_average_csv(csv.stream(), avg);
+    csv.commit();
+  }
+  tools::summary("average_samples", avg.samples);
+  tools::summary("average_steps", avg.size());
+  if (avg.size() < 2) return;
+  const auto ss = averaged_steady(runs, vm["steady-window"].as<double>());
+  tools::summary("average_window_from", ss.from);
+  tools::summary("average_window_to", ss.to);
+  const std::pair<std::string, averaged_steady_value> values[] = {
+      {"phi", ss.phi}, {"pressure", ss.pressure}, {Dim == 3 ? "sigma_xz" : "sigma_xy", ss.shear_stress}, {"mu", ss.mu}};
+  for (const auto& [key, v] : values) {
+    tools::summary("average_" + key, v.mean);
+    tools::summary("average_" + key + "_sem", v.sem);
+    tools::summary("average_" + key + "_drift", v.drift);
+  }
+  const bool steady = at_pressure ? ss.reached(vm["steady-tolerance"].as<double>()) : ss.pressure_steady();
+  tools::summary("average_steady_state", steady ? "reached" : "not_reached");
+}
+
+template <int Dim, class S, class Pot, class Ensemble>
+int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
+  const int samples = vm.count("inputs") ? int(tools::input_files(vm).size()) : vm["samples"].as<int>();
+  tools::progress_line clock;
+  if (samples == 1 && !vm.count("inputs")) {  // one run: its lines unprefixed
+    const auto run = run_shear<Dim, S, Pot>(vm, ensemble, 0, 1);
+    run_summary<Dim, S, Ensemble>(vm, run, clock.elapsed());
+    if (run.interrupted) return tools::exit_interrupted;
+    return int(run.out.status == minimize_status::converged ? tools::exit_ok : tools::exit_failed);
+  }
+  const int threads = sample_threads(vm["threads"].as<int>(), samples);
+  auto done = [&, quiet = vm["quiet"].as<bool>()](int k, const auto& r, int finished) {
+    if (!quiet) std::fprintf(stderr, "[jampack-shear %.0fs] sample %d done (%d/%d): %s\n", clock.elapsed(), k, finished, samples,
+                             r.ok() ? (r.value.interrupted ? "interrupted" : to_string(r.value.out.status)) : r.error.c_str());
+  };
+  const auto results = run_samples(samples, threads, [&](int k) { return run_shear<Dim, S, Pot>(vm, ensemble, k, samples); }, done);
+  std::vector<strain_series> runs;
+  bool all_ok = true, interrupted = false;
+  for (int k = 0; k < samples; ++k) {
+    const auto& r = results[std::size_t(k)];
+    if (!r.ok()) detail::throw_invalid("sample ", k, ": ", r.error);
+    tools::summary_prefix_scope prefix("sample_" + std::to_string(k) + "_");
+    run_summary<Dim, S, Ensemble>(vm, r.value, r.wall_s);
+    runs.push_back(r.value.series);
+    all_ok = all_ok && r.value.out.status == minimize_status::converged;
+    interrupted = interrupted || r.value.interrupted;
+  }
+  tools::summary("samples", samples);
+  tools::summary("threads", threads);
+  if (!interrupted && vm["gamma-max"].as<double>() > 0 && !vm.count("cyclic-amplitude")) average_summary<Dim>(vm, runs, !std::is_same_v<Ensemble, constant_volume>);
+  tools::summary("wall_s", clock.elapsed());
+  tools::summary("status", interrupted ? "interrupted" : all_ok ? "converged" : "failed");
+  if (interrupted) return tools::exit_interrupted;
+  return all_ok ? tools::exit_ok : tools::exit_failed;
 }
 
 }  // namespace
@@ -141,8 +235,14 @@ int main(int argc, char** argv) {
         ("pressure", tools::po::value<double>(), "--ensemble pressure: the imposed pressure P > 0")
         ("ptol", tools::po::value<double>()->default_value(1e-4), "--ensemble pressure: converged when also |P - P*| / P* < ptol")
         ("steady-from", tools::po::value<double>(), "steady-state window starts at this strain (default: the last third)")
-        ("csv", tools::po::value<std::string>(), "time series, one row a step")
-        ("output", tools::po::value<std::string>(), "final configuration (.data or .xyz)");
+        ("csv", tools::po::value<std::string>(), "time series, one row a step (_k inserted per sample with several samples)")
+        ("output", tools::po::value<std::string>(), "final configuration (.data or .xyz; _k inserted per sample)")
+        ("samples", tools::po::value<int>()->default_value(1), "without --input: independent random starts (seeds seed, seed+1, ...)")
+        ("inputs", tools::po::value<std::string>(), "one sample per file matching this pattern ('dir/*.data', sorted)")
+        ("threads", tools::po::value<int>()->default_value(0), "several samples: worker threads (0: all cores)")
+        ("average-csv", tools::po::value<std::string>(), "several samples: the sample-averaged curve (mean and sem at each strain)")
+        ("steady-window", tools::po::value<double>()->default_value(0.2), "several samples: the averaged steady state over the last this much strain")
+        ("steady-tolerance", tools::po::value<double>()->default_value(2e-4), "several samples, constant P: steady when |drift of <phi>| across the window is below this");
     tools::add_checkpoint_options(desc);
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "jampack-shear: athermal quasistatic shear")) return 0;
@@ -151,6 +251,15 @@ int main(int argc, char** argv) {
     tools::require<double>(vm, "cyclic-amplitude", [](double a) { return a > 0; }, "it must be > 0");
     tools::require<long>(vm, "cycles", [](long c) { return c >= 0; }, "it must be >= 0");
     tools::check_step_count(vm);
+    tools::require<int>(vm, "samples", [](int n) { return n >= 1; }, "it must be >= 1");
+    tools::require<int>(vm, "threads", [](int t) { return t >= 0; }, "it must be >= 0 (0: all cores)");
+    tools::require<double>(vm, "steady-window", [](double w) { return w > 0; }, "it must be > 0");
+    tools::require<double>(vm, "steady-tolerance", [](double t) { return t > 0; }, "it must be > 0");
+    if (vm.count("inputs") && (vm.count("input") || vm["samples"].as<int>() > 1))
+      jampack::detail::throw_invalid("--inputs gives the samples itself: drop --input and --samples");
+    if (vm.count("input") && vm["samples"].as<int>() > 1)
+      jampack::detail::throw_invalid("--samples ", vm["samples"].as<int>(), " needs random starts; for files use --inputs 'pattern'");
+    if (vm.count("inputs")) (void)tools::input_files(vm);  // refuses a pattern that matches nothing, before any work
     tools::check_start_and_minimizer(vm);
     tools::require_name(vm, "ensemble", [](const std::string& e) { return e == "volume" || e == "pressure"; }, "volume or pressure");
     const bool at_pressure = vm["ensemble"].as<std::string>() == "pressure";

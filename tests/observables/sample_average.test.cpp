@@ -5,7 +5,7 @@
 // - averaged_steady: samples phi_k = c_k + a gamma (a common drift a, offsets c_k): the averaged
 //   curve's window mean is <c> + a <gamma>, its drift a x window, the sem that of the c_k
 //   (the scatter of independent samples, not of the curve); the SI criterion |drift| < tol
-//   holds exactly when a x window < tol;
+//   holds exactly when a x window < tol, and never on a run shorter than the window;
 // - independent noisy steady samples: the sem over samples scales as 1/sqrt(samples).
 
 #include <doctest/doctest.h>
@@ -89,6 +89,17 @@ TEST_CASE("averaged_steady: window mean <c> + a <gamma>, drift a x window, sem t
   CHECK(s.reached(2e-4));       // 1e-4 < 2e-4
   CHECK_FALSE(s.reached(5e-5)); // 1e-4 > 5e-5
   CHECK(s.pressure.drift == doctest::Approx(0).scale(1e-12));
+  CHECK(s.complete);
+}
+
+TEST_CASE("averaged_steady: a run shorter than the window is averaged over all of it and never declared steady") {
+  std::vector<strain_series> runs{ramp(51, 1e-3, 0.65, 0), ramp(51, 1e-3, 0.66, 0)};  // gamma 0 .. 0.05, no drift
+  const auto s = averaged_steady(runs, 0.2);
+  CHECK_FALSE(s.complete);
+  CHECK(s.from == 0);
+  CHECK(s.phi.drift == doctest::Approx(0).scale(1e-15));
+  CHECK_FALSE(s.reached(2e-4));
+  CHECK_FALSE(s.pressure_steady());
 }
 
 TEST_CASE("averaged_steady: for independent noisy steady samples the error falls as 1/sqrt(samples)") {

@@ -20,6 +20,12 @@ expect_fail "--pressure is -0.001" s.csv "$SH" --N 64 --ensemble pressure --pres
 expect_fail "--pressure is 0" s.csv "$SH" --N 64 --ensemble pressure --pressure 0 --csv s.csv
 expect_fail "--ensemble pressure needs --pressure" s.csv "$SH" --N 64 --ensemble pressure --csv s.csv
 expect_fail "--ensemble is 'enthalpy'" s.csv "$SH" --N 64 --ensemble enthalpy --csv s.csv
+expect_fail "--samples is 0" s.csv "$SH" --N 64 --samples 0 --csv s.csv
+expect_fail "--threads is -1" s.csv "$SH" --N 64 --samples 2 --threads -1 --csv s.csv
+expect_fail "--inputs 'nowhere/\*.data' matches no file" s.csv "$SH" --inputs 'nowhere/*.data' --csv s.csv
+expect_fail "--samples 2 needs random starts" s.csv "$SH" --input missing.data --samples 2 --csv s.csv
+expect_fail "--inputs gives the samples itself" s.csv "$SH" --inputs '*.data' --samples 2 --csv s.csv
+expect_fail "--steady-window is 0" s.csv "$SH" --N 64 --samples 2 --steady-window 0 --average-csv s.csv
 
 expect_fail "--samples is 0" j.data "$JAM" --N 32 --samples 0 --output j.data
 expect_fail "--samples is -2" j.data "$JAM" --N 32 --samples -2 --output j.data

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <utility>
 #include <vector>
 
@@ -83,10 +84,15 @@ struct averaged_steady_value {
 /// quantity, the averaged curve's window mean and drift, and the error over samples.
 struct averaged_steady_state {
   averaged_steady_value phi, pressure, shear_stress, mu;
-  double from = 0, to = 0;  ///< the window in strain
+  double from = 0, to = 0;  ///< the window in strain (from: the first step where the run is shorter)
+  bool complete = false;    ///< the run covers the whole window asked for
   std::size_t samples = 0;
-  /// SI's criterion: |drift of <phi>| across the window below `tolerance` (SI: 2e-4 over 0.2).
-  bool reached(double tolerance) const noexcept { return std::abs(phi.drift) < tolerance; }
+  /// SI's criterion: |drift of <phi>| across a complete window below `tolerance` (SI: 2e-4
+  /// over 0.2).
+  bool reached(double tolerance) const noexcept { return complete && std::abs(phi.drift) < tolerance; }
+  /// At constant volume phi is fixed and the pressure carries the approach: steady when the
+  /// window is complete and the drift of <P> across it is within two standard errors over samples.
+  bool pressure_steady() const noexcept { return complete && std::abs(pressure.drift) <= 2 * pressure.sem; }
 };
 
 /// The averaged steady state of `runs` over the last `window` of strain of their common steps.
@@ -97,7 +103,8 @@ inline averaged_steady_state averaged_steady(const std::vector<strain_series>& r
   out.samples = avg.samples;
   if (avg.size() < 2) return out;
   out.to = avg.mean.gamma.back();
-  out.from = out.to - window;
+  out.complete = out.to - window >= avg.mean.gamma.front() - 1e-12;
+  out.from = std::max(out.to - window, avg.mean.gamma.front());
   const auto curve = avg.mean.steady(out.from);
   const std::pair<averaged_steady_value averaged_steady_state::*, steady_value steady_state_summary::*> fields[] = {
       {&averaged_steady_state::phi, &steady_state_summary::phi},
@@ -119,6 +126,18 @@ inline averaged_steady_state averaged_steady(const std::vector<strain_series>& r
     v.sem = sample_mean(per_sample[f]).sem;
   }
   return out;
+}
+
+/// The averaged curve as CSV: gamma, samples, then mean and standard error of phi, pressure,
+/// shear stress and mu at each step (max_digits10 digits).
+inline void write_average_csv(std::ostream& o, const averaged_series& a) {
+  o << "gamma,samples,phi,phi_sem,pressure,pressure_sem,shear_stress,shear_stress_sem,mu,mu_sem\n";
+  o.precision(std::numeric_limits<double>::max_digits10);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    o << a.mean.gamma[i] << ',' << a.samples;
+    for (auto member : detail::averaged_members) o << ',' << (a.mean.*member)[i] << ',' << (a.sem.*member)[i];
+    o << '\n';
+  }
 }
 
 }  // namespace jampack
