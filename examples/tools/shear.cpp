@@ -9,6 +9,7 @@
 //   jampack-shear --samples 8 --N 500 --phi 0.62 --ensemble pressure --pressure 1e-4 --csv cp.csv
 //                 --average-csv cp_mean.csv       (8 random starts on threads, and their average)
 //   jampack-shear --inputs 'packings/*.data' --dgamma 1e-4 --gamma-max 0.3 --average-csv mean.csv
+//   jampack-shear --input annealed.data --trajectory shear.xyz --every 10   (frames for OVITO)
 //
 // The start (a file, or a random packing) is relaxed before the first step. One CSV row a step;
 // summary lines at the end (sample_k_ in front of each sample's lines with several samples,
@@ -46,6 +47,8 @@ shear_run<Dim, S> run_shear(const tools::po::variables_map& vm, const Ensemble& 
     const double amplitude = vm.count("cyclic-amplitude") ? vm["cyclic-amplitude"].as<double>() : 0.0;
     std::unique_ptr<atomic_file> csv;  // opened now (a bad path fails before any work), filled at the end
     if (vm.count("csv")) csv = std::make_unique<atomic_file>(file("csv"));
+    std::unique_ptr<trajectory_writer> trajectory;  // likewise; frames from this run's start (or its resume) on
+    if (vm.count("trajectory")) trajectory = std::make_unique<trajectory_writer>(file("trajectory"), vm["every"].as<long>());
     std::ostringstream header;
     write_csv_header<Dim>(header);
     std::string rows = header.str();
@@ -81,10 +84,12 @@ shear_run<Dim, S> run_shear(const tools::po::variables_map& vm, const Ensemble& 
       } else {
         first = relax(scene, x, minimizer, conv, ensemble);
         add_row(first, progress.elapsed());
+        if (trajectory) trajectory->write(scene, x, 0);
       }
-      auto observer = [&](const aqs_record<Dim, S>& r, const auto&, const auto&) {
+      auto observer = [&](const aqs_record<Dim, S>& r, auto& sc, const auto& xs) {
         add_row(r, progress.elapsed());
         series.add(r);
+        if (trajectory) trajectory->offer(sc, xs, r.step);
         progress.maybe([&](double t) {
           std::fprintf(stderr, "[jampack-shear%s %.0fs] step %ld gamma %.6g sigma %.4g P %.4g Z_NR %.3f evals %ld %s\n", who.c_str(), t,
                        r.step, double(r.gamma), double(r.observed.shear_stress), double(r.observed.pressure),
@@ -112,6 +117,7 @@ shear_run<Dim, S> run_shear(const tools::po::variables_map& vm, const Ensemble& 
         csv->stream() << rows;
         csv->commit();
       }
+      if (trajectory && !interrupted) trajectory->commit();
       if (vm.count("output") && !interrupted) tools::write_output(file("output"), scene, x);
       return 0;
     });
@@ -237,6 +243,8 @@ int main(int argc, char** argv) {
         ("steady-from", tools::po::value<double>(), "steady-state window starts at this strain (default: the last third)")
         ("csv", tools::po::value<std::string>(), "time series, one row a step (_k inserted per sample with several samples)")
         ("output", tools::po::value<std::string>(), "final configuration (.data or .xyz; _k inserted per sample)")
+        ("trajectory", tools::po::value<std::string>(), "multi-frame extended XYZ (OVITO): positions, radius, force, contacts, rattler")
+        ("every", tools::po::value<long>()->default_value(10), "--trajectory: a frame every this many steps (and the relaxed start)")
         ("samples", tools::po::value<int>()->default_value(1), "without --input: independent random starts (seeds seed, seed+1, ...)")
         ("inputs", tools::po::value<std::string>(), "one sample per file matching this pattern ('dir/*.data', sorted)")
         ("threads", tools::po::value<int>()->default_value(0), "several samples: worker threads (0: all cores)")
@@ -251,6 +259,7 @@ int main(int argc, char** argv) {
     tools::require<double>(vm, "cyclic-amplitude", [](double a) { return a > 0; }, "it must be > 0");
     tools::require<long>(vm, "cycles", [](long c) { return c >= 0; }, "it must be >= 0");
     tools::check_step_count(vm);
+    tools::require<long>(vm, "every", [](long e) { return e >= 1; }, "it must be >= 1");
     tools::require<int>(vm, "samples", [](int n) { return n >= 1; }, "it must be >= 1");
     tools::require<int>(vm, "threads", [](int t) { return t >= 0; }, "it must be >= 0 (0: all cores)");
     tools::require<double>(vm, "steady-window", [](double w) { return w > 0; }, "it must be > 0");

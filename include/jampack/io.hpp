@@ -7,3 +7,4 @@
 #include "io/file.hpp"
 #include "io/lammps_data.hpp"
 #include "io/record.hpp"
+#include "io/trajectory.hpp"

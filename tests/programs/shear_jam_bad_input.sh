@@ -20,6 +20,7 @@ expect_fail "--pressure is -0.001" s.csv "$SH" --N 64 --ensemble pressure --pres
 expect_fail "--pressure is 0" s.csv "$SH" --N 64 --ensemble pressure --pressure 0 --csv s.csv
 expect_fail "--ensemble pressure needs --pressure" s.csv "$SH" --N 64 --ensemble pressure --csv s.csv
 expect_fail "--ensemble is 'enthalpy'" s.csv "$SH" --N 64 --ensemble enthalpy --csv s.csv
+expect_fail "--every is 0" t.xyz "$SH" --N 64 --trajectory t.xyz --every 0
 expect_fail "--samples is 0" s.csv "$SH" --N 64 --samples 0 --csv s.csv
 expect_fail "--threads is -1" s.csv "$SH" --N 64 --samples 2 --threads -1 --csv s.csv
 expect_fail "--inputs 'nowhere/\*.data' matches no file" s.csv "$SH" --inputs 'nowhere/*.data' --csv s.csv

@@ -1,7 +1,8 @@
 # jampack-shear over several samples: the averaged curve is the step-by-step mean of the
 # samples' own CSVs (an awk oracle over the per-sample files), the sample lines are those of the
 # single runs with the same seeds (sample k = seed + k), and --inputs takes its samples from
-# files, sorted, giving the same per-sample results as the runs that wrote those files.
+# files, sorted, giving the same per-sample results as the runs that wrote those files; and
+# --trajectory writes its frames.
 . "$(dirname "$0")/lib.sh"
 SH="$BIN/jampack-shear"
 common=(--N 64 --phi 0.62 --ensemble pressure --pressure 1e-3 --dgamma 1e-3 --gamma-max 0.02)
@@ -28,4 +29,12 @@ check "--inputs exit" $? "v == 0"
 check "--inputs samples" "$(value_of samples f.txt)" "v == 2"
 "$SH" --input in/b.data --ensemble pressure --pressure 1e-3 --dgamma 1e-3 --gamma-max 0.005 > b.txt
 check "--inputs sample 1 (in/b.data) final phi" "$(value_of sample_1_phi f.txt)" "v == $(value_of phi b.txt)"
+
+# --trajectory: one frame for the relaxed start and one every --every steps, the particle count
+# on each frame's first line, and the final frame's strain that of the run's end
+"$SH" --N 64 --phi 0.7 --dgamma 1e-3 --gamma-max 0.01 --trajectory t.xyz --every 5 > t.txt
+check "--trajectory exit" $? "v == 0"
+check "frames (steps 0, 5, 10)" "$(grep -c 'step=' t.xyz)" "v == 3"
+check "lines" "$(wc -l < t.xyz)" "v == 3 * 66"
+check "last frame's strain" "$(grep -o 'strain=[^ ]*' t.xyz | tail -n 1 | cut -d= -f2)" "v > 0.00999999 && v < 0.01000001"
 finish

@@ -20,6 +20,18 @@
 
 namespace jampack {
 
+namespace detail {
+/// `Lattice="a b c"` of a record: a = (L_x,0,0); the tilt in the gradient vector; 2D c = (0,0,1).
+template <class S>
+std::string xyz_lattice(const configuration_record<S>& r) {
+  const auto f = [](S v) { return format_scalar(v); };
+  std::string s = "Lattice=\"" + f(r.lengths[0]) + " 0 0 ";
+  if (r.dim == 3) s += "0 " + f(r.lengths[1]) + " 0 " + f(r.tilt) + " 0 " + f(r.lengths[2]);
+  else s += f(r.tilt) + " " + f(r.lengths[1]) + " 0 0 0 1";
+  return s + "\"";
+}
+}  // namespace detail
+
 template <class S>
 std::string extended_xyz_text(const configuration_record<S>& r) {
   using detail::format_scalar;
@@ -28,10 +40,8 @@ std::string extended_xyz_text(const configuration_record<S>& r) {
   std::ostringstream o;
   o << r.size() << "\n";
   const std::string z = "0";
-  o << "Lattice=\"" << f(r.lengths[0]) << " 0 0 ";
-  if (r.dim == 3) o << "0 " << f(r.lengths[1]) << " 0 " << f(r.tilt) << " 0 " << f(r.lengths[2]);
-  else o << f(r.tilt) << " " << f(r.lengths[1]) << " 0 0 0 1";
-  o << "\" Properties=species:S:1:pos:R:3:radius:R:1 pbc=\"" << (r.dim == 3 ? "T T T" : "T T F")
+  o << detail::xyz_lattice(r);
+  o << " Properties=species:S:1:pos:R:3:radius:R:1 pbc=\"" << (r.dim == 3 ? "T T T" : "T T F")
     << "\" dim=" << r.dim << " sizes=" << r.sizes_label << " strain=" << f(r.strain) << "\n";
   for (index_type i = 0; i < r.size(); ++i) {
     o << r.types[static_cast<std::size_t>(i)];
