@@ -1,0 +1,199 @@
+#!/usr/bin/python3
+"""Table S1 (steady-state rows) and SI Fig. S4 from a constant-pressure scan over samples
+(scripts/reproduce/cp_scan.sh): sample-averaged steady states, the fits of the SI with a declared
+and checked fit range, and errors from a bootstrap over samples.
+
+usage: analyze_table_s1.py SCAN_DIR [OUT_PREFIX]     (OUT_PREFIX.csv, OUT_PREFIX.png, stdout: markdown)
+
+Per pressure P (files cp_N<N>_P<P>_s<seed>.csv):
+  <phi>(gamma), <sigma_xz>(gamma), <mu>(gamma): step-by-step means over the samples (the SI's
+  averaged curves); the steady state is their mean over the last WINDOW = 0.2 of strain, judged
+  steady when the fitted drift of <phi> across that window is below 2e-4 (SI); the error of a
+  steady value is the standard error of the samples' own window means.
+Fits (SI Eqs. S1, S2 and main text):
+  P_s = P_0 (phi_s / phi_c^P - 1),  sigma_s = sigma_0 (phi_s / phi_c^sigma - 1)   (least squares
+  in phi_s over the declared range), mu_s = mu_0 - c P_s^beta (all pressures; beta on a grid).
+Fit range: the lowest P_min of the scan for which the local slopes dP_s/dphi_s over
+[P_min, 10 P_min] and [10 P_min, 100 P_min] agree within 20%; the range is [P_min, 100 P_min].
+Both slopes are printed whether or not they agree. Bootstrap: samples redrawn with replacement
+at every pressure, B = 1000 times (JAMPACK_BOOTSTRAP); errors are the bootstrap standard deviations.
+Pressures in epsilon / D_small^3 (D_small = 1, the BD unit of the programs).
+Uses Debian's numpy and matplotlib (/usr/bin/python3).
+"""
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+
+WINDOW = 0.2
+DRIFT_TOL = 2e-4
+BOOT = int(os.environ.get("JAMPACK_BOOTSTRAP", 1000))
+AGREE = 0.20
+
+
+def load(folder):
+    """{P: [(gamma, phi, sigma, mu) arrays per sample, sorted by seed]}, the relaxed start dropped."""
+    runs = {}
+    for path in glob.glob(os.path.join(folder, "cp_*_P*_s*.csv")):
+        m = re.search(r"_P([0-9.e+-]+)_s(\d+)\.csv$", path)
+        txt = path[:-4] + ".txt"
+        if not m or not os.path.exists(txt):
+            continue
+        if "status: converged" not in open(txt).read():
+            print(f"warning: {txt} did not end converged; left out", file=sys.stderr)
+            continue
+        d = np.genfromtxt(path, delimiter=",", names=True, dtype=None, encoding=None)
+        keep = d["step"] > 0
+        runs.setdefault(float(m.group(1)), []).append(
+            (int(m.group(2)), d["gamma"][keep], d["phi"][keep], d["shear_stress"][keep], d["mu"][keep]))
+    return {p: [r[1:] for r in sorted(v)] for p, v in sorted(runs.items())}
+
+
+def window_mean_and_drift(g, y, start):
+    k = g >= start - 1e-12
+    slope = np.polyfit(g[k], y[k], 1)[0]
+    return y[k].mean(), slope * (g[k][-1] - g[k][0])
+
+
+def steady(samples):
+    """Averaged steady state of one pressure: means, drift of <phi>, sems over samples."""
+    n = min(len(s[0]) for s in samples)
+    g = samples[0][0][:n]
+    start = g[-1] - WINDOW
+    out = {"samples": len(samples), "gamma_end": g[-1]}
+    for j, key in ((1, "phi"), (2, "sigma"), (3, "mu")):
+        curves = np.array([s[j][:n] for s in samples])
+        mean, drift = window_mean_and_drift(g, curves.mean(axis=0), start)
+        per = np.array([window_mean_and_drift(g, c, start)[0] for c in curves])
+        out[key] = mean
+        out[key + "_drift"] = drift
+        out[key + "_sem"] = per.std(ddof=1) / np.sqrt(len(per)) if len(per) > 1 else 0.0
+        out[key + "_per_sample"] = per
+    out["steady"] = abs(out["phi_drift"]) < DRIFT_TOL
+    return out
+
+
+def linear_fit(phi, y):
+    """y = y_0 (phi / phi_c - 1) = a phi + b: y_0 = -b, phi_c = -b / a."""
+    a, b = np.polyfit(phi, y, 1)
+    return -b, -b / a
+
+
+def local_slope(ps, phis, lo, hi):
+    sel = [(p, f) for p, f in zip(ps, phis) if lo * 0.999 <= p <= hi * 1.001]
+    if len(sel) < 2:
+        return float("nan")
+    p, f = np.array(sel).T
+    return np.polyfit(f, p, 1)[0]
+
+
+def declared_range(ps, phis):
+    """(P_min, slope low, slope high, agree) for each candidate P_min; the chosen one first."""
+    rows = []
+    for pmin in ps:
+        if pmin * 100 > max(ps) * 1.001:
+            break
+        s1, s2 = local_slope(ps, phis, pmin, 10 * pmin), local_slope(ps, phis, 10 * pmin, 100 * pmin)
+        rows.append((pmin, s1, s2, abs(s1 - s2) <= AGREE * max(abs(s1), abs(s2))))
+    chosen = next((r for r in rows if r[3]), rows[0] if rows else None)
+    return chosen, rows
+
+
+def mu_fit(ps, mus):
+    best = None
+    for beta in np.linspace(0.05, 1.5, 291):
+        A = np.vstack([np.ones_like(ps), -ps ** beta]).T
+        coef, res, *_ = np.linalg.lstsq(A, mus, rcond=None)
+        r = np.sum((A @ coef - mus) ** 2)
+        if best is None or r < best[0]:
+            best = (r, coef[0], coef[1], beta)
+    return best[1], best[2], best[3]
+
+
+def fits(ps, st, lo, hi):
+    sel = [i for i, p in enumerate(ps) if lo * 0.999 <= p <= hi * 1.001]
+    phi = np.array([st[i]["phi"] for i in sel])
+    P0, phicP = linear_fit(phi, np.array([ps[i] for i in sel]))
+    s0, phics = linear_fit(phi, np.array([st[i]["sigma"] for i in sel]))
+    mu0, c, beta = mu_fit(np.array(ps), np.array([s["mu"] for s in st]))
+    return {"P_0": P0, "phi_c^P": phicP, "sigma_0": s0, "phi_c^sigma": phics, "mu_0": mu0, "c": c, "beta": beta,
+            "sigma_0/P_0": s0 / P0, "phi_c^P - phi_c^sigma": phicP - phics}
+
+
+def bootstrap(st, ps, lo, hi, rng):
+    """The window mean of the averaged curve is the mean of the samples' window means (every
+    sample has the same steps), so a redraw of samples only re-averages those."""
+    draws = []
+    for _ in range(BOOT):
+        redrawn = []
+        for s in st:
+            pick = rng.integers(0, s["samples"], s["samples"])
+            redrawn.append({key: s[key + "_per_sample"][pick].mean() for key in ("phi", "sigma", "mu")})
+        draws.append(fits(ps, redrawn, lo, hi))
+    return {k: np.std([d[k] for d in draws], ddof=1) for k in draws[0]}
+
+
+def plot(ps, st, runs, f, prefix):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    for p in ps:
+        n = min(len(s[0]) for s in runs[p])
+        g = runs[p][0][0][:n]
+        ax[0].plot(g, np.mean([s[1][:n] for s in runs[p]], axis=0), lw=1, label=f"P = {p:g}")
+    ax[0].set_xlabel("gamma"); ax[0].set_ylabel("<phi>"); ax[0].legend(fontsize=7)
+    ax[0].set_title("sample-averaged density under shear")
+    phi = np.array([s["phi"] for s in st]); ephi = np.array([s["phi_sem"] for s in st])
+    ax[1].errorbar(phi, ps, xerr=ephi, fmt="o", label="P_s")
+    ax[1].errorbar(phi, [s["sigma"] for s in st], xerr=ephi, yerr=[s["sigma_sem"] for s in st], fmt="s", label="sigma_s")
+    x = np.linspace(min(f["phi_c^P"], f["phi_c^sigma"]), phi.max(), 50)
+    ax[1].plot(x, f["P_0"] * (x / f["phi_c^P"] - 1), "C0-", lw=0.8)
+    ax[1].plot(x, f["sigma_0"] * (x / f["phi_c^sigma"] - 1), "C1-", lw=0.8)
+    ax[1].set_xlabel("phi_s"); ax[1].set_yscale("log"); ax[1].legend(fontsize=7); ax[1].set_title("steady-state EOS (Fig. 3a, S9)")
+    mus = np.array([s["mu"] for s in st])
+    ax[2].errorbar(ps, mus, yerr=[s["mu_sem"] for s in st], fmt="o")
+    pp = np.logspace(np.log10(min(ps)), np.log10(max(ps)), 50)
+    ax[2].plot(pp, f["mu_0"] - f["c"] * pp ** f["beta"], "k--", lw=0.8)
+    ax[2].set_xscale("log"); ax[2].set_xlabel("P_s"); ax[2].set_ylabel("mu_s"); ax[2].set_title("mu_s = mu_0 - c P^beta (S4)")
+    fig.tight_layout()
+    fig.savefig(prefix + ".png", dpi=110)
+
+
+def main():
+    folder = sys.argv[1]
+    prefix = sys.argv[2] if len(sys.argv) > 2 else None
+    runs = load(folder)
+    ps = [p for p in runs if len(runs[p]) >= 2]
+    st = [steady(runs[p]) for p in ps]
+    print("| P | samples | gamma_end | <phi>_s | drift of <phi> (last 0.2) | steady (SI: < 2e-4) | sigma_s | mu_s |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for p, s in zip(ps, st):
+        print(f"| {p:g} | {s['samples']} | {s['gamma_end']:.3g} | {s['phi']:.5f} +- {s['phi_sem']:.5f} | {s['phi_drift']:+.1e} | "
+              f"{'yes' if s['steady'] else 'no'} | {s['sigma']:.3e} +- {s['sigma_sem']:.1e} | {s['mu']:.4f} +- {s['mu_sem']:.4f} |")
+    chosen, rows = declared_range(ps, [s["phi"] for s in st])
+    print("\nFit range: local slopes dP_s/dphi_s")
+    for pmin, s1, s2, ok in rows:
+        print(f"  P_min = {pmin:g}: over [{pmin:g}, {10 * pmin:g}] {s1:.4f}, over [{10 * pmin:g}, {100 * pmin:g}] {s2:.4f}: "
+              f"{'agree within' if ok else 'differ by more than'} {AGREE:.0%}")
+    lo, hi = chosen[0], 100 * chosen[0]
+    print(f"declared range: P in [{lo:g}, {hi:g}]{'' if chosen[3] else ' (NO candidate agreed: the lowest is used and the fit is not linear-regime)'}")
+    f = fits(ps, st, lo, hi)
+    err = bootstrap(st, ps, lo, hi, np.random.default_rng(1))
+    print("\n| quantity | value | bootstrap error |")
+    print("| --- | --- | --- |")
+    for k in ("P_0", "phi_c^P", "sigma_0", "phi_c^sigma", "phi_c^P - phi_c^sigma", "sigma_0/P_0", "mu_0", "beta"):
+        print(f"| {k} | {f[k]:.5g} | {err[k]:.2g} |")
+    if prefix:
+        with open(prefix + ".csv", "w") as out:
+            out.write("P,samples,phi_s,phi_s_sem,phi_drift,steady,sigma_s,sigma_s_sem,mu_s,mu_s_sem\n")
+            for p, s in zip(ps, st):
+                out.write(f"{p:g},{s['samples']},{s['phi']:.8g},{s['phi_sem']:.3g},{s['phi_drift']:.3g},{int(s['steady'])},"
+                          f"{s['sigma']:.8g},{s['sigma_sem']:.3g},{s['mu']:.8g},{s['mu_sem']:.3g}\n")
+        plot(ps, st, runs, f, prefix)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,25 @@
+# scripts/reproduce.sh table-s1 at --scale smoke (N = 64, 2 samples, 3 pressures: the pipeline,
+# not the physics): every run ends converged, the analysis prints a row per pressure, the
+# declared fit range with both local slopes, every Table S1 quantity with a bootstrap error, and
+# writes its CSV and PNG; a second call reruns nothing (the summaries exist); bad targets and
+# scales are refused naming the value.
+. "$(dirname "$0")/lib.sh"
+repro="$(cd "$(dirname "$0")/../.." && pwd)/scripts/reproduce.sh"
+export BIN REPRODUCE_OUT=$WORK/out JAMPACK_BOOTSTRAP=50
+bash "$repro" table-s1 --scale smoke --jobs 2 > first.txt 2> first.err
+check "reproduce.sh table-s1 --scale smoke exit" $? "v == 0"
+dir=$WORK/out/smoke/table-s1
+check "runs that ended converged" "$(grep -l '^status: converged' "$dir"/*.txt | wc -l)" "v == 6"
+check "table rows (one per pressure)" "$(grep -c '^| 0.0*1 |\|^| 0.1 |' "$dir/table_s1.md")" "v == 3"
+check "fit range line" "$(grep -c '^declared range: P in \[0.001, 0.1\]' "$dir/table_s1.md")" "v == 1"
+for q in P_0 'phi_c^P' sigma_0 'phi_c^sigma' mu_0 beta 'sigma_0/P_0'; do
+  check "Table S1 row $q has a value and an error" "$(grep -c "^| $q | [-0-9.e]* | [0-9.e-]* |$" "$dir/table_s1.md")" "v == 1"
+done
+[ -s "$dir/table_s1.png" ] && [ -s "$dir/table_s1.csv" ] && echo "ok: PNG and CSV written" || { echo "FAIL: no PNG or CSV"; failures=$((failures + 1)); }
+before=$(stat -c %Y "$dir"/cp_N64_P1e-3_s1.txt)
+bash "$repro" table-s1 --scale smoke > second.txt 2>&1
+check "second call: the summary of a finished run untouched" "$(stat -c %Y "$dir"/cp_N64_P1e-3_s1.txt)" "v == $before"
+expect_fail "target 'fig9' is not one of" - bash "$repro" fig9
+expect_fail "--scale is 'huge'" - bash "$repro" table-s1 --scale huge
+expect_fail "--jobs is '0'" - bash "$repro" table-s1 --jobs 0
+finish
