@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Table S1 (steady-state rows) and SI Fig. S4 from a constant-pressure scan over samples
-(scripts/reproduce/cp_scan.sh): sample-averaged steady states, the fits of the SI with a declared
+(scripts/reproduce/shear_scan.sh): sample-averaged steady states, the fits of the SI with a declared
 and checked fit range, and errors from a bootstrap over samples.
 
 usage: analyze_table_s1.py SCAN_DIR [OUT_PREFIX]     (OUT_PREFIX.csv, OUT_PREFIX.png, stdout: markdown)
@@ -33,11 +33,16 @@ BOOT = int(os.environ.get("JAMPACK_BOOTSTRAP", 1000))
 AGREE = 0.20
 
 
-def load(folder):
-    """{P: [(gamma, phi, sigma, mu) arrays per sample, sorted by seed]}, the relaxed start dropped."""
+COLUMNS = {"phi": "phi", "pressure": "pressure", "sigma": "shear_stress", "mu": "mu"}
+
+
+def load(folder, prefix="cp", control="P"):
+    """{control value: [{"gamma": ..., "phi": ..., "pressure": ..., "sigma": ..., "mu": ...} per
+    sample, sorted by seed]} from <prefix>_N<N>_<control><value>_s<seed>.csv, the relaxed start
+    (step 0) dropped; runs that did not end converged are left out, with a warning."""
     runs = {}
-    for path in glob.glob(os.path.join(folder, "cp_*_P*_s*.csv")):
-        m = re.search(r"_P([0-9.e+-]+)_s(\d+)\.csv$", path)
+    for path in glob.glob(os.path.join(folder, f"{prefix}_*_{control}*_s*.csv")):
+        m = re.search(rf"_{control}([0-9.e+-]+)_s(\d+)\.csv$", path)
         txt = path[:-4] + ".txt"
         if not m or not os.path.exists(txt):
             continue
@@ -46,9 +51,10 @@ def load(folder):
             continue
         d = np.genfromtxt(path, delimiter=",", names=True, dtype=None, encoding=None)
         keep = d["step"] > 0
-        runs.setdefault(float(m.group(1)), []).append(
-            (int(m.group(2)), d["gamma"][keep], d["phi"][keep], d["shear_stress"][keep], d["mu"][keep]))
-    return {p: [r[1:] for r in sorted(v)] for p, v in sorted(runs.items())}
+        run = {"gamma": d["gamma"][keep]}
+        run.update({k: d[c][keep] for k, c in COLUMNS.items()})
+        runs.setdefault(float(m.group(1)), []).append((int(m.group(2)), run))
+    return {p: [r[1] for r in sorted(v, key=lambda t: t[0])] for p, v in sorted(runs.items())}
 
 
 def window_mean_and_drift(g, y, start):
@@ -57,21 +63,22 @@ def window_mean_and_drift(g, y, start):
     return y[k].mean(), slope * (g[k][-1] - g[k][0])
 
 
-def steady(samples):
-    """Averaged steady state of one pressure: means, drift of <phi>, sems over samples."""
-    n = min(len(s[0]) for s in samples)
-    g = samples[0][0][:n]
+def steady(samples, keys=("phi", "sigma", "mu")):
+    """Averaged steady state of one control value: means and drifts of the averaged curves over
+    the last WINDOW of the common steps, sems over the samples' own window means."""
+    n = min(len(s["gamma"]) for s in samples)
+    g = samples[0]["gamma"][:n]
     start = g[-1] - WINDOW
-    out = {"samples": len(samples), "gamma_end": g[-1]}
-    for j, key in ((1, "phi"), (2, "sigma"), (3, "mu")):
-        curves = np.array([s[j][:n] for s in samples])
+    out = {"samples": len(samples), "gamma_end": g[-1], "complete": start >= g[0] - 1e-12}
+    for key in keys:
+        curves = np.array([s[key][:n] for s in samples])
         mean, drift = window_mean_and_drift(g, curves.mean(axis=0), start)
         per = np.array([window_mean_and_drift(g, c, start)[0] for c in curves])
         out[key] = mean
         out[key + "_drift"] = drift
         out[key + "_sem"] = per.std(ddof=1) / np.sqrt(len(per)) if len(per) > 1 else 0.0
         out[key + "_per_sample"] = per
-    out["steady"] = abs(out["phi_drift"]) < DRIFT_TOL
+    out["steady"] = out["complete"] and "phi" in keys and abs(out["phi_drift"]) < DRIFT_TOL
     return out
 
 
@@ -141,9 +148,8 @@ def plot(ps, st, runs, f, prefix):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 3, figsize=(13, 4))
     for p in ps:
-        n = min(len(s[0]) for s in runs[p])
-        g = runs[p][0][0][:n]
-        ax[0].plot(g, np.mean([s[1][:n] for s in runs[p]], axis=0), lw=1, label=f"P = {p:g}")
+        n = min(len(s["gamma"]) for s in runs[p])
+        ax[0].plot(runs[p][0]["gamma"][:n], np.mean([s["phi"][:n] for s in runs[p]], axis=0), lw=1, label=f"P = {p:g}")
     ax[0].set_xlabel("gamma"); ax[0].set_ylabel("<phi>"); ax[0].legend(fontsize=7)
     ax[0].set_title("sample-averaged density under shear")
     phi = np.array([s["phi"] for s in st]); ephi = np.array([s["phi_sem"] for s in st])

@@ -6,21 +6,23 @@
 #             (P_0, phi_c^P, sigma_0, phi_c^sigma, mu_0, beta) with a declared fit range and
 #             bootstrap errors, and SI Fig. S4 / main Fig. 2 from the same runs (fig2 and s4 are
 #             aliases)
+#   fig3a     constant-volume steady states at fixed phi against the constant-pressure EOS of
+#             table-s1 (one EOS for both protocols; runs table-s1 first)
 #   s2        mechanical annealing at phi_a = 0.650, 0.653, 0.656 (gamma_max 0.07, dgamma 1e-3,
 #             up to 2000 cycles) and phi_j of every annealed packing (SI Fig. S2)
 #   fig1      shear jamming of the s2 packings at constant volume, dgamma 1e-4 (runs s2 first)
-#   all       the three above
+#   all       all of the above
 # Scales: smoke (N = 64, 2 samples: checks the pipeline in seconds, no physics), quick (N = 500,
 # 8 samples: the 2-core figure), paper (N = 2000; 20 samples, the paper's counts). Every run
 # writes its own summary and CSV under out/reproduce/<scale>/<target>/ (REPRODUCE_OUT replaces
 # out/reproduce) when it ends and is
 # skipped when its summary exists, so a target resumes where it stopped. Figures (PNG) and
 # tables (CSV, markdown on stdout) are made at the end from whatever runs are there.
-# The phase diagrams (Fig. 4, S10), the constant-volume steady states (S6, S8, S11), the PD rows
+# The phase diagrams (Fig. 4, S10), the peak stress (S11), the isotropic EOS (P_0'), the PD rows
 # (thermal hard-sphere preparation) and the gamma_max scan (S12) have no target yet.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-target=${1:?usage: scripts/reproduce.sh table-s1|fig2|s4|s2|fig1|all [--scale smoke|quick|paper] [--jobs J]}
+target=${1:?usage: scripts/reproduce.sh table-s1|fig2|s4|fig3a|s2|fig1|all [--scale smoke|quick|paper] [--jobs J]}
 shift
 scale=quick
 jobs=2
@@ -32,9 +34,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 case $scale in
-  smoke) n=64; samples=2; pressures="1e-3 1e-2 1e-1"; gmax=0.3; dg_cp=1e-3; cycles=5; gmax_cv=0.05 ;;
-  quick) n=500; samples=8; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3 ;;
-  paper) n=2000; samples=20; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; gmax=2; dg_cp=1e-4; cycles=2000; gmax_cv=0.3 ;;
+  smoke) n=64; samples=2; pressures="1e-3 1e-2 1e-1"; phis_cv="0.66 0.70"; gmax=0.3; dg_cp=1e-3; cycles=5; gmax_cv=0.05 ;;
+  quick) n=500; samples=8; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3 ;;
+  paper) n=2000; samples=20; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=2; dg_cp=1e-4; cycles=2000; gmax_cv=0.3 ;;
   *) echo "reproduce.sh: --scale is '$scale'; it must be smoke, quick or paper" >&2; exit 2 ;;
 esac
 case $jobs in '' | *[!0-9]* | 0) echo "reproduce.sh: --jobs is '$jobs'; it must be an integer >= 1" >&2; exit 2 ;; esac
@@ -44,8 +46,16 @@ py=/usr/bin/python3
 
 table_s1() {
   local dir=$root/table-s1
-  N=$n SAMPLES=$samples SEED=1 JOBS=$jobs DGAMMA=$dg_cp GAMMA_MAX=$gmax BIN=$bin scripts/reproduce/cp_scan.sh "$dir" "$pressures"
+  N=$n SAMPLES=$samples SEED=1 JOBS=$jobs DGAMMA=$dg_cp GAMMA_MAX=$gmax BIN=$bin scripts/reproduce/shear_scan.sh "$dir" "$pressures"
   $py scripts/analyze_table_s1.py "$dir" "$dir/table_s1" | tee "$dir/table_s1.md"
+}
+
+fig3a() {
+  table_s1
+  local dir=$root/fig3a
+  ENSEMBLE=volume N=$n SAMPLES=$samples SEED=1 JOBS=$jobs DGAMMA=$dg_cp GAMMA_MAX=$gmax BIN=$bin \
+    scripts/reproduce/shear_scan.sh "$dir" "$phis_cv"
+  $py scripts/analyze_fig3a.py "$dir" "$root/table-s1" "$dir/fig3a.png" | tee "$dir/fig3a.md"
 }
 
 s2() {
@@ -79,8 +89,9 @@ fig1() {
 
 case $target in
   table-s1 | fig2 | s4) table_s1 ;;
+  fig3a) fig3a ;;
   s2) s2 ;;
   fig1) fig1 ;;
-  all) table_s1; fig1 ;;
-  *) echo "reproduce.sh: target '$target' is not one of table-s1, fig2, s4, s2, fig1, all (see docs/reproduction.md for the open ones)" >&2; exit 2 ;;
+  all) fig3a; fig1 ;;
+  *) echo "reproduce.sh: target '$target' is not one of table-s1, fig2, s4, fig3a, s2, fig1, all (see docs/reproduction.md for the open ones)" >&2; exit 2 ;;
 esac

@@ -1,0 +1,52 @@
+#!/usr/bin/python3
+"""Main Fig. 3a (one steady-state EOS for both protocols) from `scripts/reproduce.sh fig3a`:
+constant-volume runs at fixed phi give a steady pressure P_s^CV (the sample-averaged <P> over
+the last 0.2 of strain); the constant-pressure scan gives phi_s^CP(P). The paper's claim is
+that both lie on one EOS: |phi - phi_s^CP(P_s^CV)| <= 1e-3, with phi_s^CP interpolated linearly
+in log P between the two scanned pressures around P_s^CV.
+
+usage: analyze_fig3a.py CV_DIR CP_DIR [plot.png]     (markdown on stdout)
+"""
+import sys
+
+import numpy as np
+from analyze_table_s1 import load, steady
+
+
+def main():
+    cv = load(sys.argv[1], prefix="cv", control="phi")
+    cp = load(sys.argv[2])
+    cps = [(p, steady(cp[p])) for p in cp if len(cp[p]) >= 2]
+    logp = np.log([p for p, _ in cps])
+    phis = np.array([s["phi"] for _, s in cps])
+    print("| phi (CV) | samples | P_s^CV (<P>, last 0.2) | drift of <P> | phi_s^CP at P_s^CV | phi - phi_s^CP | within 1e-3 |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    rows = []
+    for phi, runs in cv.items():
+        if len(runs) < 2:
+            continue
+        s = steady(runs, keys=("pressure", "sigma", "mu"))
+        p = s["pressure"]
+        inside = logp.min() <= np.log(p) <= logp.max()
+        phi_cp = np.interp(np.log(p), logp, phis) if inside else float("nan")
+        d = phi - phi_cp
+        rows.append((phi, p, s["pressure_sem"]))
+        print(f"| {phi:.3f} | {s['samples']} | {p:.4e} +- {s['pressure_sem']:.1e} | {s['pressure_drift']:+.1e} | "
+              f"{phi_cp:.5f} | {d:+.5f} | {'yes' if abs(d) <= 1e-3 else ('outside the CP scan' if not inside else 'no')} |")
+    if len(sys.argv) > 3:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(5, 4))
+        ax.errorbar(phis, [p for p, _ in cps], xerr=[s["phi_sem"] for _, s in cps], fmt="o", color="C2", label="constant pressure")
+        if rows:
+            f, p, e = np.array(rows).T
+            ax.errorbar(f, p, yerr=e, fmt="s", color="C3", label="constant volume")
+        ax.set_yscale("log"); ax.set_xlabel("phi_s"); ax.set_ylabel("P_s"); ax.legend()
+        ax.set_title("steady states of both protocols (Fig. 3a)")
+        fig.tight_layout()
+        fig.savefig(sys.argv[3], dpi=110)
+
+
+if __name__ == "__main__":
+    main()
