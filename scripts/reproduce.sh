@@ -16,7 +16,8 @@
 # 8 samples: the 2-core figure), paper (N = 2000; 20 samples, the paper's counts). Every run
 # writes its own summary and CSV under out/reproduce/<scale>/<target>/ (REPRODUCE_OUT replaces
 # out/reproduce) when it ends and is
-# skipped when its summary exists, so a target resumes where it stopped. Figures (PNG) and
+# skipped when its summary exists, so a target resumes where it stopped. MPIRUN (e.g.
+# "mpirun -np 16", a build with JAMPACK_MPI) spreads jampack-jam's samples over ranks. Figures (PNG) and
 # tables (CSV, markdown on stdout) are made at the end from whatever runs are there.
 # The phase diagrams (Fig. 4, S10), the peak stress (S11), the isotropic EOS (P_0'), the PD rows
 # (thermal hard-sphere preparation) and the gamma_max scan (S12) have no target yet.
@@ -64,7 +65,7 @@ s2() {
   for pa in 0.650 0.653 0.656; do
     local f=$dir/anneal_$pa
     [ -s "$f.txt" ] && continue
-    "$bin/jampack-jam" --dim 3 --sizes bd --N "$n" --samples "$samples" --seed 1 --threads "$jobs" --quiet \
+    ${MPIRUN:-} "$bin/jampack-jam" --dim 3 --sizes bd --N "$n" --samples "$samples" --seed 1 --threads "$jobs" --quiet \
       --anneal-phi "$pa" --anneal-amplitude 0.07 --anneal-dgamma 1e-3 --anneal-cycles "$cycles" \
       --output "$f.data" --output-annealed "$dir/annealed_$pa.data" > "$f.txt.partial" || true
     mv "$f.txt.partial" "$f.txt"
