@@ -5,6 +5,7 @@
 //   jampack-jam --dim 3 --sizes bd --N 2000 --samples 8
 //   jampack-jam --N 500 --samples 4 --anneal-phi 0.655 --anneal-amplitude 0.07
 //   jampack-jam --N 500 --samples 4 --eos-to 0.70 --csv eos.csv
+//   jampack-jam --N 500 --trajectory search.xyz --every 100   (frames of the search, for OVITO)
 
 #include "jam_sample.hpp"
 
@@ -23,10 +24,15 @@ tools::sample_result<Dim, S> run_sample(const tools::po::variables_map& vm, int 
   tools::run_checkpoint checkpoint(vm, header, k, vm["samples"].as<int>());
   const jamming_parameters jp = tools::jamming_parameters_from(vm);
   const auto conv = tools::convergence_from(vm);
+  const auto trajectory = tools::trajectory_from(vm, k, vm["samples"].as<int>());
+  long minimization = 0;  // the trajectory's step: minimizations of the search and the annealing
   tools::with_start_scene<Dim, S, Pot>(vm, record, [&](auto& scene, auto& x) {
     return tools::with_minimizer(vm, [&](auto& minimizer) {
       auto save = [&](jampack::checkpoint& cp) { tools::save_sample(cp, out, scene, x); };
-      auto hook = [&](const auto&) { checkpoint.step(save); };
+      auto hook = [&](const auto&) {
+        if (trajectory) trajectory->offer(scene, x, ++minimization);
+        checkpoint.step(save);
+      };
       if (const auto cp = checkpoint.resume()) {
         tools::load_sample(*cp, out, scene, x);
       } else if (vm["prepare"].as<std::string>() == "hard-spheres") {  // not resumable inside
@@ -68,6 +74,10 @@ tools::sample_result<Dim, S> run_sample(const tools::po::variables_map& vm, int 
       }
       out.stage = sample_stage::done;
       checkpoint.write(save);  // a resume from it only writes the outputs again
+      if (trajectory) {  // the last frame: the packing as the sample ends
+        trajectory->write(scene, x, minimization + 1);
+        trajectory->commit();
+      }
       if (vm.count("output") && out.status != "anneal_phi_below_phi_J")
         tools::write_output(tools::sample_file(vm, "output", k), scene, x);
       return 0;
@@ -135,10 +145,12 @@ int main(int argc, char** argv) {
         ("csv", tools::po::value<std::string>(), "equation of state, one row a compression step")
         ("output", tools::po::value<std::string>(), "final configuration(s); _k inserted per sample when --samples > 1");
     tools::add_preparation_options(desc);
+    tools::add_trajectory_options(desc, "--trajectory: a frame every this many minimizations of the search and the annealing (and the end)");
     tools::add_checkpoint_options(desc);
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "jampack-jam: jamming densities")) return 0;
     tools::require<int>(vm, "samples", [](int s) { return s >= 1; }, "it must be >= 1");
+    tools::require<long>(vm, "every", [](long e) { return e >= 1; }, "it must be >= 1");
     tools::require<double>(vm, "dphi-min", [](double d) { return d > 0; }, "it must be > 0");
     tools::check_start_and_minimizer(vm);
     tools::check_checkpoint_options(vm);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -27,6 +28,22 @@ inline void add_start_options(po::options_description& desc, double default_phi 
       ("potential", po::value<std::string>()->default_value("harmonic"), "harmonic | hertzian")
       ("precision", po::value<std::string>()->default_value("double"), precision_choices)
       ("skin", po::value<double>()->default_value(0.1), "Verlet-list skin (length units)");
+}
+
+/// --trajectory FILE --every k: multi-frame extended XYZ of a run (io/trajectory.hpp).
+inline void add_trajectory_options(po::options_description& desc, const char* every_what) {
+  desc.add_options()
+      ("trajectory", po::value<std::string>(), "multi-frame extended XYZ (OVITO): positions, radius, force, contacts, rattler; _k per sample")
+      ("every", po::value<long>()->default_value(10), every_what);
+}
+
+/// The trajectory of sample k of `samples` when --trajectory is given (opened now, so a bad path
+/// fails before any work), else null.
+inline std::unique_ptr<jampack::trajectory_writer> trajectory_from(const po::variables_map& vm, int k, int samples) {
+  if (!vm.count("trajectory")) return nullptr;
+  require<long>(vm, "every", [](long e) { return e >= 1; }, "it must be >= 1");
+  return std::make_unique<jampack::trajectory_writer>(jampack::sample_path(vm["trajectory"].as<std::string>(), k, samples),
+                                                      vm["every"].as<long>());
 }
 
 inline void add_minimizer_options(po::options_description& desc) {

@@ -47,8 +47,7 @@ shear_run<Dim, S> run_shear(const tools::po::variables_map& vm, const Ensemble& 
     const double amplitude = vm.count("cyclic-amplitude") ? vm["cyclic-amplitude"].as<double>() : 0.0;
     std::unique_ptr<atomic_file> csv;  // opened now (a bad path fails before any work), filled at the end
     if (vm.count("csv")) csv = std::make_unique<atomic_file>(file("csv"));
-    std::unique_ptr<trajectory_writer> trajectory;  // likewise; frames from this run's start (or its resume) on
-    if (vm.count("trajectory")) trajectory = std::make_unique<trajectory_writer>(file("trajectory"), vm["every"].as<long>());
+    const auto trajectory = tools::trajectory_from(vm, k, samples);  // likewise; frames from this run's start (or resume) on
     std::ostringstream header;
     write_csv_header<Dim>(header);
     std::string rows = header.str();
@@ -243,14 +242,13 @@ int main(int argc, char** argv) {
         ("steady-from", tools::po::value<double>(), "steady-state window starts at this strain (default: the last third)")
         ("csv", tools::po::value<std::string>(), "time series, one row a step (_k inserted per sample with several samples)")
         ("output", tools::po::value<std::string>(), "final configuration (.data or .xyz; _k inserted per sample)")
-        ("trajectory", tools::po::value<std::string>(), "multi-frame extended XYZ (OVITO): positions, radius, force, contacts, rattler")
-        ("every", tools::po::value<long>()->default_value(10), "--trajectory: a frame every this many steps (and the relaxed start)")
         ("samples", tools::po::value<int>()->default_value(1), "without --input: independent random starts (seeds seed, seed+1, ...)")
         ("inputs", tools::po::value<std::string>(), "one sample per file matching this pattern ('dir/*.data', sorted)")
         ("threads", tools::po::value<int>()->default_value(0), "several samples: worker threads (0: all cores)")
         ("average-csv", tools::po::value<std::string>(), "several samples: the sample-averaged curve (mean and sem at each strain)")
         ("steady-window", tools::po::value<double>()->default_value(0.2), "several samples: the averaged steady state over the last this much strain")
         ("steady-tolerance", tools::po::value<double>()->default_value(2e-4), "several samples, constant P: steady when |drift of <phi>| across the window is below this");
+    tools::add_trajectory_options(desc, "--trajectory: a frame every this many strain steps (and the relaxed start)");
     tools::add_checkpoint_options(desc);
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "jampack-shear: athermal quasistatic shear")) return 0;

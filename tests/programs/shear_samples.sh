@@ -37,4 +37,9 @@ check "--trajectory exit" $? "v == 0"
 check "frames (steps 0, 5, 10)" "$(grep -c 'step=' t.xyz)" "v == 3"
 check "lines" "$(wc -l < t.xyz)" "v == 3 * 66"
 check "last frame's strain" "$(grep -o 'strain=[^ ]*' t.xyz | tail -n 1 | cut -d= -f2)" "v > 0.00999999 && v < 0.01000001"
+# jampack-jam --trajectory: frames of the search, the last one at the packing written by --output
+"$BIN/jampack-jam" --N 32 --dim 2 --phi 0.8 --dphi-min 1e-4 --trajectory j.xyz --every 20 --output j.xyz.data --quiet > j.txt
+check "jampack-jam --trajectory exit" $? "v == 0"
+check "jampack-jam frames" "$(grep -c 'step=' j.xyz)" "v >= 2"
+check "jampack-jam frame size" "$(head -n 1 j.xyz)" "v == 32"
 finish
