@@ -85,6 +85,34 @@ if(JAMPACK_QUAD)
   list(APPEND JAMPACK_EXPORTED_TARGETS jampack_quad)
 endif()
 
+# jampack::mpi: samples over the ranks of an MPI job (protocol/mpi_samples.hpp: Boost.MPI over
+# Debian's OpenMPI). Optional and separate like jampack::quad: the library needs no MPI; only
+# code that links jampack::mpi gets Boost.MPI, MPI and the definition JAMPACK_HAS_MPI (which
+# jampack-jam and the MPI tests use). ON by default where both are found.
+find_package(MPI QUIET COMPONENTS CXX)
+find_package(Boost 1.74 QUIET COMPONENTS mpi)
+set(JAMPACK_MPI_FOUND OFF)
+if(MPI_CXX_FOUND AND TARGET Boost::mpi)
+  set(JAMPACK_MPI_FOUND ON)
+endif()
+option(JAMPACK_MPI "Define jampack::mpi and build jampack-jam and the MPI tests with it (needs libboost-mpi-dev and an MPI)"
+       ${JAMPACK_MPI_FOUND})
+set(jampack_mpi_found_text "MPI (C++) found: ${MPI_CXX_FOUND}; Boost.MPI found: ${Boost_MPI_FOUND}")
+if(JAMPACK_MPI AND NOT JAMPACK_MPI_FOUND)
+  message(FATAL_ERROR "JAMPACK_MPI is ON but ${jampack_mpi_found_text} (apt-get install libboost-mpi-dev openmpi-bin)")
+endif()
+if(JAMPACK_MPI)
+  message(STATUS "jampack: JAMPACK_MPI ON (${jampack_mpi_found_text}): jampack::mpi, jampack-jam over MPI ranks")
+  add_library(jampack_mpi INTERFACE)
+  add_library(jampack::mpi ALIAS jampack_mpi)
+  set_target_properties(jampack_mpi PROPERTIES EXPORT_NAME mpi)
+  target_link_libraries(jampack_mpi INTERFACE jampack Boost::mpi MPI::MPI_CXX)
+  target_compile_definitions(jampack_mpi INTERFACE JAMPACK_HAS_MPI=1)
+  list(APPEND JAMPACK_EXPORTED_TARGETS jampack_mpi)
+else()
+  message(STATUS "jampack: JAMPACK_MPI OFF (${jampack_mpi_found_text}): no jampack::mpi, jampack-jam runs on threads only")
+endif()
+
 # ---- install and package export: find_package(jampack CONFIG REQUIRED) ----
 include(CMakePackageConfigHelpers)
 install(TARGETS ${JAMPACK_EXPORTED_TARGETS} EXPORT jampackTargets)

@@ -66,6 +66,32 @@ if(JAMPACK_NATIVE)
   endforeach()
 endif()
 
+# How the MPI tests start 2 ranks: mpiexec -n 2, and --oversubscribe under Open MPI, which
+# otherwise refuses more ranks than cores (CI's machines may have fewer than 2).
+if(JAMPACK_MPI)
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE jampack_mpiexec_version ERROR_QUIET)
+  set(JAMPACK_MPIEXEC_FLAGS ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS})
+  if(jampack_mpiexec_version MATCHES "Open MPI|OpenRTE")
+    list(APPEND JAMPACK_MPIEXEC_FLAGS --oversubscribe)
+  endif()
+endif()
+
+# Samples over MPI ranks (protocol/mpi_samples.hpp): its own main (MPI at thread level funneled),
+# run by mpirun with 2 ranks. Not in the sanitizer build: Open MPI's own allocations that it
+# never frees would fail LeakSanitizer.
+if(JAMPACK_MPI AND NOT JAMPACK_SANITIZE)
+  add_executable(test_protocol_mpi_samples protocol/mpi_samples.mpi.cpp)
+  target_link_libraries(test_protocol_mpi_samples PRIVATE ${JAMPACK_TEST_LIBRARY} jampack::mpi doctest::doctest)
+  target_compile_definitions(test_protocol_mpi_samples PRIVATE DOCTEST_CONFIG_INCLUDE_TYPE_TRAITS)
+  target_include_directories(test_protocol_mpi_samples PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(test_protocol_mpi_samples PRIVATE ${JAMPACK_WARNINGS} ${JAMPACK_TEST_FLAGS})
+  add_test(NAME test_protocol_mpi_samples
+           COMMAND ${MPIEXEC_EXECUTABLE} ${JAMPACK_MPIEXEC_FLAGS} $<TARGET_FILE:test_protocol_mpi_samples> ${MPIEXEC_POSTFLAGS})
+  # Open MPI refuses to run as root (CI) unless both are set
+  set_tests_properties(test_protocol_mpi_samples PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" PROCESSORS 2)
+endif()
+
 add_subdirectory(static)
 add_subdirectory(compile_fail)
 add_subdirectory(programs)

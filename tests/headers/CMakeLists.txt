@@ -8,6 +8,9 @@ endif()
 if(NOT JAMPACK_QUAD)
   list(REMOVE_ITEM JAMPACK_PUBLIC_HEADERS jampack/core/quad.hpp)  # needs libquadmath
 endif()
+if(NOT JAMPACK_MPI)
+  list(REMOVE_ITEM JAMPACK_PUBLIC_HEADERS jampack/protocol/mpi_samples.hpp)  # needs Boost.MPI and MPI
+endif()
 set(header_units)
 foreach(header ${JAMPACK_PUBLIC_HEADERS})
   string(MAKE_C_IDENTIFIER ${header} id)
@@ -16,7 +19,7 @@ foreach(header ${JAMPACK_PUBLIC_HEADERS})
   list(APPEND header_units ${unit})
 endforeach()
 add_library(jampack_headers_alone OBJECT EXCLUDE_FROM_ALL ${header_units})
-target_link_libraries(jampack_headers_alone PRIVATE ${JAMPACK_TEST_LIBRARY})
+target_link_libraries(jampack_headers_alone PRIVATE ${JAMPACK_TEST_LIBRARY} $<$<BOOL:${JAMPACK_MPI}>:jampack::mpi>)
 target_compile_options(jampack_headers_alone PRIVATE ${JAMPACK_WARNINGS} -fsyntax-only)
 add_test(NAME headers_compile_alone
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target jampack_headers_alone)
