@@ -5,8 +5,10 @@
 //   jampack-jam --dim 3 --sizes bd --N 2000 --samples 8
 //   jampack-jam --N 500 --samples 4 --anneal-phi 0.655 --anneal-amplitude 0.07
 //   jampack-jam --N 500 --samples 4 --eos-to 0.70 --csv eos.csv
+//   mpirun -np 4 jampack-jam --N 2000 --samples 16 --threads 2     (built with JAMPACK_MPI)
 
 #include "jam_sample.hpp"
+#include "mpi_job.hpp"
 
 namespace {
 
@@ -77,14 +79,17 @@ tools::sample_result<Dim, S> run_sample(const tools::po::variables_map& vm, int 
 }
 
 template <int Dim, class S, class Pot>
-int jam(const tools::po::variables_map& vm) {
+int jam(const tools::po::variables_map& vm, const tools::mpi_job& job) {
   const int samples = vm["samples"].as<int>(), threads = sample_threads(vm["threads"].as<int>(), samples);
   tools::progress_line clock;
   auto done = [&, quiet = vm["quiet"].as<bool>()](int k, const auto& r, int finished) {
     if (!quiet) std::fprintf(stderr, "[jampack-jam %.0fs] sample %d done (%d/%d): phi_J %.8f %s\n", clock.elapsed(), k, finished, samples,
                  double(r.value.jamming().phi_j), r.ok() ? r.value.status.c_str() : "error");
   };
-  const auto results = run_samples(samples, threads, [&](int k) { return run_sample<Dim, S, Pot>(vm, k); }, done);
+  const auto results = job.run_samples(
+      samples, threads, [&](int k) { return run_sample<Dim, S, Pot>(vm, k); }, tools::encode_sample<Dim, S>,
+      tools::decode_sample<Dim, S>, done);
+  if (!job.root()) return tools::exit_ok;  // rank 0 has every outcome and reports them
   if (tools::interrupted_any(results)) return tools::interrupted_summary(results);  // those under way wrote their checkpoints
   for (const auto& r : results)
     if (!r.ok()) detail::throw_invalid(r.error);
@@ -113,6 +118,7 @@ int jam(const tools::po::variables_map& vm) {
   tools::summary("minimizations", mins);
   tools::summary("force_evals", evals);
   tools::summary("threads", threads);
+  if (job.size() > 1) tools::summary("ranks", job.size());
   tools::summary("wall_s", clock.elapsed());
   tools::summary("status", all_ok ? "converged" : "failed");
   return all_ok ? tools::exit_ok : tools::exit_failed;
@@ -121,6 +127,7 @@ int jam(const tools::po::variables_map& vm) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const tools::mpi_job job(argc, argv);
   return tools::guarded("jampack-jam", [&] {
     tools::po::options_description desc("Options");
     desc.add_options()("help,h", "show this help");
@@ -129,7 +136,7 @@ int main(int argc, char** argv) {
     tools::add_jamming_options(desc);
     desc.add_options()
         ("samples", tools::po::value<int>()->default_value(1), "independent samples (seeds seed, seed+1, ...)")
-        ("threads", tools::po::value<int>()->default_value(0), "worker threads (0: all cores)")
+        ("threads", tools::po::value<int>()->default_value(0), "worker threads (0: all cores), per rank under mpirun")
         ("eos-to", tools::po::value<double>(), "after the search: isotropic compression to this phi")
         ("eos-step", tools::po::value<double>()->default_value(1e-4), "isotropic compression step")
         ("csv", tools::po::value<std::string>(), "equation of state, one row a compression step")
@@ -145,6 +152,6 @@ int main(int argc, char** argv) {
     tools::require<double>(vm, "eos-to", tools::in_unit_interval, "it must lie in (0, 1)");
     tools::require_name(vm, "prepare", [](const std::string& p) { return p == "random" || p == "hard-spheres"; }, "random or hard-spheres");
     return tools::dispatch(tools::start_dimension(vm), vm["precision"].as<std::string>(), vm["potential"].as<std::string>(),
-                           [&]<int Dim, class S, class Pot>() { return jam<Dim, S, Pot>(vm); });
+                           [&]<int Dim, class S, class Pot>() { return jam<Dim, S, Pot>(vm, job); });
   });
 }

@@ -28,10 +28,9 @@ struct sample_result {
   const jampack::jamming_result<S>& jamming() const { return search.result; }
 };
 
-/// Everything of a sample and its scene into a checkpoint, and back.
-template <int Dim, class S, class Scene>
-void save_sample(jampack::checkpoint& cp, const sample_result<Dim, S>& r, const Scene& scene, const typename Scene::positions_type& x) {
-  jampack::save_scene(cp, "scene", scene, x);
+/// Everything of a sample's result (not its scene) into a checkpoint, and back.
+template <int Dim, class S>
+void save_sample_result(jampack::checkpoint& cp, const sample_result<Dim, S>& r) {
   cp.put_value("stage", long(r.stage));
   jampack::save_state(cp, "search", r.search);
   jampack::save_state(cp, "annealing", r.annealing);
@@ -41,9 +40,8 @@ void save_sample(jampack::checkpoint& cp, const sample_result<Dim, S>& r, const 
   cp.put("status", r.status);
   cp.put("eos_rows", r.eos_rows);
 }
-template <int Dim, class S, class Scene>
-void load_sample(const jampack::checkpoint& cp, sample_result<Dim, S>& r, Scene& scene, typename Scene::positions_type& x) {
-  jampack::load_scene(cp, "scene", scene, x);
+template <int Dim, class S>
+void load_sample_result(const jampack::checkpoint& cp, sample_result<Dim, S>& r) {
   const long stage = cp.get<long>("stage");
   if (stage < 0 || stage > long(sample_stage::done)) jampack::detail::throw_invalid("checkpoint '", cp.source(), "': stage ", stage);
   r.stage = sample_stage(stage);
@@ -54,6 +52,33 @@ void load_sample(const jampack::checkpoint& cp, sample_result<Dim, S>& r, Scene&
   r.force_evals = cp.get<long>("force_evals");
   r.status = cp.raw("status");
   r.eos_rows = cp.raw("eos_rows");
+}
+
+/// Everything of a sample and its scene into a checkpoint, and back.
+template <int Dim, class S, class Scene>
+void save_sample(jampack::checkpoint& cp, const sample_result<Dim, S>& r, const Scene& scene, const typename Scene::positions_type& x) {
+  jampack::save_scene(cp, "scene", scene, x);
+  save_sample_result(cp, r);
+}
+template <int Dim, class S, class Scene>
+void load_sample(const jampack::checkpoint& cp, sample_result<Dim, S>& r, Scene& scene, typename Scene::positions_type& x) {
+  jampack::load_scene(cp, "scene", scene, x);
+  load_sample_result(cp, r);
+}
+
+/// A sample's result as exact text and back (a checkpoint's text without the scene: hexfloat
+/// scalars under a checksum): how it crosses MPI ranks (run_samples_mpi).
+template <int Dim, class S>
+std::string encode_sample(const sample_result<Dim, S>& r) {
+  jampack::checkpoint cp;
+  save_sample_result(cp, r);
+  return cp.text();
+}
+template <int Dim, class S>
+sample_result<Dim, S> decode_sample(const std::string& text) {
+  sample_result<Dim, S> r;
+  load_sample_result(jampack::checkpoint::parse(text, "(a sample's result from another rank)"), r);
+  return r;
 }
 
 /// The file named by option `key` for sample k (_k inserted when --samples > 1).

@@ -6,3 +6,14 @@ if(JAMPACK_BUILD_EXAMPLES)
                      ${CMAKE_CURRENT_BINARY_DIR}/${script})
   endforeach()
 endif()
+# jampack-jam over 2 MPI ranks against 2 threads (issue 13); skipped (exit 77) without MPI.
+if(JAMPACK_BUILD_EXAMPLES)
+  set(jampack_mpiexec "")
+  if(JAMPACK_MPI)
+    set(jampack_mpiexec ${MPIEXEC_EXECUTABLE} ${JAMPACK_MPIEXEC_FLAGS})
+  endif()
+  add_test(NAME mpi_matches_threads
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_matches_threads.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_matches_threads ${jampack_mpiexec})
+  set_tests_properties(mpi_matches_threads PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2)
+endif()
