@@ -47,16 +47,6 @@ std::vector<double> chaotic(int k) {
   return out;
 }
 
-/// The relaxed positions of 32 BD spheres placed at random with seed k.
-std::vector<double> relaxed(int k) {
-  auto p = random_bd_packing<double>(32, 0.80, std::uint64_t(k) + 100);
-  energy_objective o(p.scene, p.x);
-  fire_parameters fp;
-  fp.max_iterations = 2000;
-  (void)fire(fp).minimize(o, max_force_below{1e-12});
-  return {p.x.data(), p.x.data() + p.x.size()};
-}
-
 /// Exact text of a vector of doubles and back: a checkpoint (hexfloat under a checksum).
 std::string encode(const std::vector<double>& v) {
   checkpoint cp;
@@ -110,7 +100,7 @@ TEST_CASE("gathered floating-point results equal run_samples' bit for bit, at 1 
 
 TEST_CASE("gathered relaxations (32 BD spheres, FIRE) equal run_samples' bit for bit") {
   const boost::mpi::communicator world;
-  check_against_threads(world, 4, 2, relaxed);
+  check_against_threads(world, 4, 2, fire_relaxed_positions);
 }
 
 TEST_CASE("sample k runs on rank k % size, and its wall time comes with it") {

@@ -35,16 +35,6 @@ std::uint64_t hash_loop(int k) {
   return z;
 }
 
-/// The relaxed positions of 32 BD spheres placed at random with seed k.
-std::vector<double> relaxed(int k) {
-  auto p = random_bd_packing<double>(32, 0.80, std::uint64_t(k) + 100);
-  energy_objective o(p.scene, p.x);
-  fire_parameters fp;
-  fp.max_iterations = 2000;
-  (void)fire(fp).minimize(o, max_force_below{1e-12});
-  return {p.x.data(), p.x.data() + p.x.size()};
-}
-
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
 }
@@ -72,11 +62,11 @@ TEST_CASE("run_samples returns fn(k) in sample order, the same at 1, 2, 4 and al
 TEST_CASE("run_samples of a relaxation seeded by k is bit-identical at threads 1, 2 and 4 and to fn(k) alone") {
   const int samples = 6;
   std::vector<std::vector<double>> alone;
-  for (int k = 0; k < samples; ++k) alone.push_back(relaxed(k));
+  for (int k = 0; k < samples; ++k) alone.push_back(fire_relaxed_positions(k));
   REQUIRE_FALSE(same_bits(alone[0], alone[1]));  // the samples differ: order matters
   for (int threads : {1, 2, 4}) {
     CAPTURE(threads);
-    const auto out = run_samples(samples, threads, relaxed);
+    const auto out = run_samples(samples, threads, fire_relaxed_positions);
     for (int k = 0; k < samples; ++k) {
       CAPTURE(k);
       CHECK(out[std::size_t(k)].ok());

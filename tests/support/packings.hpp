@@ -57,6 +57,18 @@ packing<S> relaxed_packing(index_type n, std::uint64_t seed) {
   return p;
 }
 
+/// The positions of 32 BD spheres placed at random at phi = 0.80 with seed k + 100, after at
+/// most 2000 FIRE steps toward max |f| < 1e-12: a sample whose bits depend on every operation
+/// (the tests of run_samples and run_samples_mpi).
+inline std::vector<double> fire_relaxed_positions(int k) {
+  auto p = random_bd_packing<double>(32, 0.80, std::uint64_t(k) + 100);
+  energy_objective o(p.scene, p.x);
+  fire_parameters fp;
+  fp.max_iterations = 2000;
+  (void)fire(fp).minimize(o, max_force_below{1e-12});
+  return {p.x.data(), p.x.data() + p.x.size()};
+}
+
 /// A tolerance below the round-off floor of each precision (forces cannot get there).
 template <class S>
 double unreachable_tolerance() {
