@@ -85,11 +85,16 @@ if(JAMPACK_MPI AND NOT JAMPACK_SANITIZE)
   target_compile_definitions(test_protocol_mpi_samples PRIVATE DOCTEST_CONFIG_INCLUDE_TYPE_TRAITS)
   target_include_directories(test_protocol_mpi_samples PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(test_protocol_mpi_samples PRIVATE ${JAMPACK_WARNINGS} ${JAMPACK_TEST_FLAGS})
-  add_test(NAME test_protocol_mpi_samples
-           COMMAND ${MPIEXEC_EXECUTABLE} ${JAMPACK_MPIEXEC_FLAGS} $<TARGET_FILE:test_protocol_mpi_samples> ${MPIEXEC_POSTFLAGS})
+  if(MPIEXEC_EXECUTABLE)
+    add_test(NAME test_protocol_mpi_samples
+             COMMAND ${MPIEXEC_EXECUTABLE} ${JAMPACK_MPIEXEC_FLAGS} $<TARGET_FILE:test_protocol_mpi_samples> ${MPIEXEC_POSTFLAGS})
+  else()  # the libraries without the launcher: skipped, saying so
+    add_test(NAME test_protocol_mpi_samples
+             COMMAND sh -c "echo 'SKIP: no mpiexec found (apt-get install openmpi-bin and reconfigure)'; exit 77")
+  endif()
   # Open MPI refuses to run as root (CI) unless both are set
   set_tests_properties(test_protocol_mpi_samples PROPERTIES
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" PROCESSORS 2)
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" PROCESSORS 2 SKIP_RETURN_CODE 77)
 endif()
 
 add_subdirectory(static)
