@@ -8,8 +8,11 @@ usage: analyze_table_s1.py SCAN_DIR [OUT_PREFIX]     (OUT_PREFIX.csv, OUT_PREFIX
 Per pressure P (files cp_N<N>_P<P>_s<seed>.csv):
   <phi>(gamma), <sigma_xz>(gamma), <mu>(gamma): step-by-step means over the samples (the SI's
   averaged curves); the steady state is their mean over the last WINDOW = 0.2 of strain, judged
-  steady when the fitted drift of <phi> across that window is below 2e-4 (SI); the error of a
-  steady value is the standard error of the samples' own window means.
+  steady when the fitted drift of <phi> across that window is below 2e-4 (SI); the drift is
+  also given with its own standard error over samples (at N = 500 with 8 samples that error is
+  of the order of 2e-4, so the SI's test cannot pass on noise alone: "drift within 2 sem" says
+  whether the drift is distinguishable from zero); the error of a steady value is the standard
+  error of the samples' own window means.
 Fits (SI Eqs. S1, S2 and main text):
   P_s = P_0 (phi_s / phi_c^P - 1),  sigma_s = sigma_0 (phi_s / phi_c^sigma - 1)   (least squares
   in phi_s over the declared range), mu_s = mu_0 - c P_s^beta (all pressures; beta on a grid).
@@ -73,9 +76,10 @@ def steady(samples, keys=("phi", "sigma", "mu")):
     for key in keys:
         curves = np.array([s[key][:n] for s in samples])
         mean, drift = window_mean_and_drift(g, curves.mean(axis=0), start)
-        per = np.array([window_mean_and_drift(g, c, start)[0] for c in curves])
+        per, drifts = np.array([window_mean_and_drift(g, c, start) for c in curves]).T
         out[key] = mean
-        out[key + "_drift"] = drift
+        out[key + "_drift"] = drift  # = the mean of the samples' drifts (a linear fit is linear in the data)
+        out[key + "_drift_sem"] = drifts.std(ddof=1) / np.sqrt(len(drifts)) if len(drifts) > 1 else 0.0
         out[key + "_sem"] = per.std(ddof=1) / np.sqrt(len(per)) if len(per) > 1 else 0.0
         out[key + "_per_sample"] = per
     out["steady"] = out["complete"] and "phi" in keys and abs(out["phi_drift"]) < DRIFT_TOL
@@ -174,12 +178,17 @@ def main():
     runs = load(folder)
     ps = [p for p in runs if len(runs[p]) >= 2]
     st = [steady(runs[p]) for p in ps]
-    print("| P | samples | gamma_end | <phi>_s | drift of <phi> (last 0.2) | steady (SI: < 2e-4) | sigma_s | mu_s |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| P | samples | gamma_end | <phi>_s | drift of <phi> (last 0.2) +- its sem | steady (SI: < 2e-4) | drift within 2 sem | sigma_s | mu_s |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for p, s in zip(ps, st):
-        print(f"| {p:g} | {s['samples']} | {s['gamma_end']:.3g} | {s['phi']:.5f} +- {s['phi_sem']:.5f} | {s['phi_drift']:+.1e} | "
-              f"{'yes' if s['steady'] else 'no'} | {s['sigma']:.3e} +- {s['sigma_sem']:.1e} | {s['mu']:.4f} +- {s['mu_sem']:.4f} |")
+        flat = abs(s["phi_drift"]) <= 2 * s["phi_drift_sem"]
+        print(f"| {p:g} | {s['samples']} | {s['gamma_end']:.3g} | {s['phi']:.5f} +- {s['phi_sem']:.5f} | "
+              f"{s['phi_drift']:+.1e} +- {s['phi_drift_sem']:.1e} | {'yes' if s['steady'] else 'no'} | {'yes' if flat else 'no'} | "
+              f"{s['sigma']:.3e} +- {s['sigma_sem']:.1e} | {s['mu']:.4f} +- {s['mu_sem']:.4f} |")
     chosen, rows = declared_range(ps, [s["phi"] for s in st])
+    if chosen is None:
+        print("\nfewer than two decades of pressure: no fit range can be declared, no fits")
+        return
     print("\nFit range: local slopes dP_s/dphi_s")
     for pmin, s1, s2, ok in rows:
         print(f"  P_min = {pmin:g}: over [{pmin:g}, {10 * pmin:g}] {s1:.4f}, over [{10 * pmin:g}, {100 * pmin:g}] {s2:.4f}: "
