@@ -3,7 +3,9 @@
 constant-volume runs at fixed phi give a steady pressure P_s^CV (the sample-averaged <P> over
 the last 0.2 of strain); the constant-pressure scan gives phi_s^CP(P). The paper's claim is
 that both lie on one EOS: |phi - phi_s^CP(P_s^CV)| <= 1e-3, with phi_s^CP interpolated linearly
-in log P between the two scanned pressures around P_s^CV.
+in P between the two scanned pressures around P_s^CV (the steady-state EOS is close to linear,
+P_s = P_0 (phi_s / phi_c - 1); interpolating in log P instead moves phi_s^CP by up to 4e-3
+between the scan's pressures 3e-3 and 1e-2, so the scan must be dense where it is compared).
 
 usage: analyze_fig3a.py CV_DIR CP_DIR [plot.png]     (markdown on stdout)
 """
@@ -17,7 +19,7 @@ def main():
     cv = load(sys.argv[1], prefix="cv", control="phi")
     cp = load(sys.argv[2])
     cps = [(p, steady(cp[p])) for p in cp if len(cp[p]) >= 2]
-    logp = np.log([p for p, _ in cps])
+    pressures = np.array([p for p, _ in cps])
     phis = np.array([s["phi"] for _, s in cps])
     print("| phi (CV) | samples | P_s^CV (<P>, last 0.2) | drift of <P> | phi_s^CP at P_s^CV | phi - phi_s^CP | within 1e-3 |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
@@ -27,8 +29,8 @@ def main():
             continue
         s = steady(runs, keys=("pressure", "sigma", "mu"))
         p = s["pressure"]
-        inside = logp.min() <= np.log(p) <= logp.max()
-        phi_cp = np.interp(np.log(p), logp, phis) if inside else float("nan")
+        inside = pressures.min() <= p <= pressures.max()
+        phi_cp = np.interp(p, pressures, phis) if inside else float("nan")
         d = phi - phi_cp
         rows.append((phi, p, s["pressure_sem"]))
         print(f"| {phi:.3f} | {s['samples']} | {p:.4e} +- {s['pressure_sem']:.1e} | {s['pressure_drift']:+.1e} | "
