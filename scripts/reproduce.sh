@@ -13,7 +13,9 @@
 #   fig1      shear jamming of the s2 packings at constant volume, dgamma 1e-4 (runs s2 first)
 #   all       all of the above
 # Scales: smoke (N = 64, 2 samples: checks the pipeline in seconds, no physics), quick (N = 500,
-# 8 samples: the 2-core figure), paper (N = 2000; 20 samples, the paper's counts). Every run
+# 8 samples, P >= 1e-4, gamma to 1.5 at dgamma 1e-3: table-s1 about 40 min and fig3a about 20
+# min of 2 cores; s2 and fig1 are hours), paper (N = 2000, 20 samples, P down to 1e-5,
+# dgamma 1e-4: a cluster). Every run
 # writes its own summary and CSV under out/reproduce/<scale>/<target>/ (REPRODUCE_OUT replaces
 # out/reproduce) when it ends and is
 # skipped when its summary exists, so a target resumes where it stopped. MPIRUN (e.g.
@@ -36,7 +38,7 @@ while [ $# -gt 0 ]; do
 done
 case $scale in
   smoke) n=64; samples=2; pressures="1e-3 1e-2 1e-1"; phis_cv="0.66 0.70"; gmax=0.3; dg_cp=1e-3; cycles=5; gmax_cv=0.05 ;;
-  quick) n=500; samples=8; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3 ;;
+  quick) n=500; samples=8; pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3 ;;
   paper) n=2000; samples=20; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=2; dg_cp=1e-4; cycles=2000; gmax_cv=0.3 ;;
   *) echo "reproduce.sh: --scale is '$scale'; it must be smoke, quick or paper" >&2; exit 2 ;;
 esac
