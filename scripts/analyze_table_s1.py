@@ -20,7 +20,10 @@ Fit range: the lowest P_min of the scan for which the local slopes dP_s/dphi_s o
 [P_min, 10 P_min] and [10 P_min, 100 P_min] agree within 20%; the range is [P_min, 100 P_min].
 Both slopes are printed whether or not they agree. Bootstrap: samples redrawn with replacement
 at every pressure, B = 1000 times (JAMPACK_BOOTSTRAP); errors are the bootstrap standard deviations.
-Pressures in epsilon / D_small^3 (D_small = 1, the BD unit of the programs).
+Pressures in epsilon / D_small^3 (D_small = 1, the BD unit of the programs), and converted to
+epsilon / <D>^3 (x 1.728), the unit these fits find for the paper's BD pressures (docs/units.md).
+P_Y and sigma_Y: the yield jump the fits predict at phi_j = 0.66, P_0 (0.66 / phi_c^P - 1) and
+sigma_0 (0.66 / phi_c^sigma - 1).
 Uses Debian's numpy and matplotlib (/usr/bin/python3).
 """
 import glob
@@ -34,6 +37,11 @@ WINDOW = 0.2
 DRIFT_TOL = 2e-4
 BOOT = int(os.environ.get("JAMPACK_BOOTSTRAP", 1000))
 AGREE = 0.20
+UNIT = 1.728  # <D>^3 of the BD model (D_small = 1): epsilon / D_small^3 -> epsilon / <D>^3 (docs/units.md)
+PHI_J = 0.66  # the yield jump predicted by the fits at this phi_j (paper: sigma_Y ~ 4.8e-4, P_Y ~ 5.2e-3)
+PRESSURES = ("P_0", "sigma_0", "P_Y", "sigma_Y")
+PAPER = {"P_0": 0.261, "phi_c^P": 0.647, "sigma_0": 0.024, "phi_c^sigma": 0.647, "phi_c^P - phi_c^sigma": "0 (within 0.001)",
+         "sigma_0/P_0": 0.092, "mu_0": 0.113, "beta": 0.453, "P_Y": 5.2e-3, "sigma_Y": 4.8e-4}
 
 
 COLUMNS = {"phi": "phi", "pressure": "pressure", "sigma": "shear_stress", "mu": "mu"}
@@ -130,7 +138,8 @@ def fits(ps, st, lo, hi):
     s0, phics = linear_fit(phi, np.array([st[i]["sigma"] for i in sel]))
     mu0, c, beta = mu_fit(np.array(ps), np.array([s["mu"] for s in st]))
     return {"P_0": P0, "phi_c^P": phicP, "sigma_0": s0, "phi_c^sigma": phics, "mu_0": mu0, "c": c, "beta": beta,
-            "sigma_0/P_0": s0 / P0, "phi_c^P - phi_c^sigma": phicP - phics}
+            "sigma_0/P_0": s0 / P0, "phi_c^P - phi_c^sigma": phicP - phics,
+            "P_Y": P0 * (PHI_J / phicP - 1), "sigma_Y": s0 * (PHI_J / phics - 1)}
 
 
 def bootstrap(st, ps, lo, hi, rng):
@@ -197,10 +206,11 @@ def main():
     print(f"declared range: P in [{lo:g}, {hi:g}]{'' if chosen[3] else ' (NO candidate agreed: the lowest is used and the fit is not linear-regime)'}")
     f = fits(ps, st, lo, hi)
     err = bootstrap(st, ps, lo, hi, np.random.default_rng(1))
-    print("\n| quantity | value | bootstrap error |")
-    print("| --- | --- | --- |")
-    for k in ("P_0", "phi_c^P", "sigma_0", "phi_c^sigma", "phi_c^P - phi_c^sigma", "sigma_0/P_0", "mu_0", "beta"):
-        print(f"| {k} | {f[k]:.5g} | {err[k]:.2g} |")
+    print(f"\n| quantity | ours (epsilon / D_small^3) | bootstrap error | ours x {UNIT:g} (epsilon / <D>^3) | paper (BD) |")
+    print("| --- | --- | --- | --- | --- |")
+    for k in ("P_0", "phi_c^P", "sigma_0", "phi_c^sigma", "phi_c^P - phi_c^sigma", "sigma_0/P_0", "mu_0", "beta", "P_Y", "sigma_Y"):
+        scaled = f"{f[k] * UNIT:.4g} +- {err[k] * UNIT:.2g}" if k in PRESSURES else "(unit-free)"
+        print(f"| {k} | {f[k]:.5g} | {err[k]:.2g} | {scaled} | {PAPER.get(k, '-')} |")
     if prefix:
         with open(prefix + ".csv", "w") as out:
             out.write("P,samples,phi_s,phi_s_sem,phi_drift,steady,sigma_s,sigma_s_sem,mu_s,mu_s_sem\n")
