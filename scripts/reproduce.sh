@@ -13,8 +13,8 @@
 #   fig1      shear jamming of the s2 packings at constant volume, dgamma 1e-4 (runs s2 first)
 #   all       all of the above
 # Scales: smoke (N = 64, 2 samples: checks the pipeline in seconds, no physics), quick (N = 500,
-# 8 samples, P >= 1e-4, gamma to 1.5 at dgamma 1e-3: table-s1 about 40 min and fig3a about 20
-# min of 2 cores; s2 and fig1 are hours), paper (N = 2000, 20 samples, P down to 1e-5,
+# 8 samples, P >= 1e-4, gamma to 1.5 at dgamma 1e-3: table-s1 3,200 CPU-s, about 30 min of 2
+# cores, and fig3a 1,770 CPU-s more; s2 and fig1 a day), paper (N = 2000, 20 samples, P down to 1e-5,
 # dgamma 1e-4: a cluster). Every run
 # writes its own summary and CSV under out/reproduce/<scale>/<target>/ (REPRODUCE_OUT replaces
 # out/reproduce) when it ends and is
