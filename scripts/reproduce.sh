@@ -61,16 +61,23 @@ fig3a() {
   $py scripts/analyze_fig3a.py "$dir" "$root/table-s1" "$dir/fig3a.png" | tee "$dir/fig3a.md"
 }
 
+# once <summary.txt> cmd...: runs cmd with stdout to the summary unless it exists; the summary
+# appears whole when cmd ends (an unfinished one is rerun next time)
+once() {
+  local txt=$1
+  shift
+  [ -s "$txt" ] && return 0
+  "$@" > "$txt.partial" || true
+  mv "$txt.partial" "$txt"
+}
+
 s2() {
   local dir=$root/s2
   mkdir -p "$dir"
   for pa in 0.650 0.653 0.656; do
-    local f=$dir/anneal_$pa
-    [ -s "$f.txt" ] && continue
-    ${MPIRUN:-} "$bin/jampack-jam" --dim 3 --sizes bd --N "$n" --samples "$samples" --seed 1 --threads "$jobs" --quiet \
-      --anneal-phi "$pa" --anneal-amplitude 0.07 --anneal-dgamma 1e-3 --anneal-cycles "$cycles" \
-      --output "$f.data" --output-annealed "$dir/annealed_$pa.data" > "$f.txt.partial" || true
-    mv "$f.txt.partial" "$f.txt"
+    once "$dir/anneal_$pa.txt" ${MPIRUN:-} "$bin/jampack-jam" --dim 3 --sizes bd --N "$n" --samples "$samples" --seed 1 \
+      --threads "$jobs" --quiet --anneal-phi "$pa" --anneal-amplitude 0.07 --anneal-dgamma 1e-3 --anneal-cycles "$cycles" \
+      --output "$dir/anneal_$pa.data" --output-annealed "$dir/annealed_$pa.data"
   done
   $py scripts/analyze_annealing.py "$dir" | tee "$dir/s2.md"
 }
@@ -80,12 +87,9 @@ fig1() {
   local dir=$root/fig1
   mkdir -p "$dir"
   for pa in 0.650 0.653 0.656; do
-    local f=$dir/shear_$pa
-    [ -s "$f.txt" ] && continue
     ls "$root"/s2/annealed_${pa}*.data > /dev/null 2>&1 || { echo "fig1: no annealed packings at $pa" >&2; continue; }
-    "$bin/jampack-shear" --inputs "$root/s2/annealed_${pa}*.data" --dgamma 1e-4 --gamma-max "$gmax_cv" --threads "$jobs" --quiet \
-      --csv "$f.csv" --average-csv "$f.mean.csv" > "$f.txt.partial" || true
-    mv "$f.txt.partial" "$f.txt"
+    once "$dir/shear_$pa.txt" "$bin/jampack-shear" --inputs "$root/s2/annealed_${pa}*.data" --dgamma 1e-4 --gamma-max "$gmax_cv" \
+      --threads "$jobs" --quiet --csv "$dir/shear_$pa.csv" --average-csv "$dir/shear_$pa.mean.csv"
   done
   $py scripts/analyze_shear_jamming.py "$dir" "$dir/fig1.png" | tee "$dir/fig1.md"
 }

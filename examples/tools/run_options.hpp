@@ -38,10 +38,9 @@ inline void add_trajectory_options(po::options_description& desc, const char* ev
 }
 
 /// The trajectory of sample k of `samples` when --trajectory is given (opened now, so a bad path
-/// fails before any work), else null.
+/// fails before any work; the programs check --every when they parse it), else null.
 inline std::unique_ptr<jampack::trajectory_writer> trajectory_from(const po::variables_map& vm, int k, int samples) {
   if (!vm.count("trajectory")) return nullptr;
-  require<long>(vm, "every", [](long e) { return e >= 1; }, "it must be >= 1");
   return std::make_unique<jampack::trajectory_writer>(jampack::sample_path(vm["trajectory"].as<std::string>(), k, samples),
                                                       vm["every"].as<long>());
 }
