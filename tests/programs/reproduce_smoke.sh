@@ -12,8 +12,9 @@ dir=$WORK/out/smoke/table-s1
 check "runs that ended converged" "$(grep -l '^status: converged' "$dir"/*.txt | wc -l)" "v == 6"
 check "table rows (one per pressure)" "$(grep -c '^| 0.0*1 |\|^| 0.1 |' "$dir/table_s1.md")" "v == 3"
 check "fit range line" "$(grep -c '^declared range: P in \[0.001, 0.1\]' "$dir/table_s1.md")" "v == 1"
-for q in P_0 'phi_c^P' sigma_0 'phi_c^sigma' mu_0 beta 'sigma_0/P_0'; do
-  check "Table S1 row $q has a value and an error" "$(grep -c "^| $q | [-0-9.e]* | [0-9.e-]* |$" "$dir/table_s1.md")" "v == 1"
+for q in P_0 'phi_c^P' sigma_0 'phi_c^sigma' mu_0 beta 'sigma_0/P_0' P_Y sigma_Y; do  # | q | ours | error | converted | paper |
+  check "Table S1 row $q has a value, an error and the paper's value" \
+    "$(grep -c "^| $q | [-0-9.e]* | [0-9.e-]* | [^|]* | [0-9.e-]* |$" "$dir/table_s1.md")" "v == 1"
 done
 [ -s "$dir/table_s1.png" ] && [ -s "$dir/table_s1.csv" ] && echo "ok: PNG and CSV written" || { echo "FAIL: no PNG or CSV"; failures=$((failures + 1)); }
 before=$(stat -c %Y "$dir"/cp_N64_P1e-3_s1.txt)
