@@ -1,5 +1,5 @@
-// Preparations: the record hand-over round trip, the thermal BD compression to a pressure, and
-// the T = 0 jamming search from a hard-sphere state.
+// Preparations: the record hand-over round trip, the thermal BD compression to a pressure,
+// the PD swap equilibration at phi_g, and the T = 0 jamming search from a hard-sphere state.
 #include <doctest/doctest.h>
 
 #include <jampack/hard_sphere.hpp>
@@ -7,6 +7,8 @@
 #include <jampack/minimize/convergence.hpp>
 #include <jampack/minimize/fire.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -38,6 +40,7 @@ TEST_CASE("the BD thermal compression stops when beta P / rho reaches its target
   CHECK(r.reduced_pressure >= 30);
   CHECK(r.packing_fraction > 0.55);  // Z = 30 lies well above the fluid's Z(0.55) ~ 19
   CHECK(sys.min_gap_ratio() >= 1 - 1e-12);
+  for (double di : sys.diameters()) REQUIRE((di == doctest::Approx(1.0).epsilon(1e-12) || di == doctest::Approx(1.4).epsilon(1e-12)));
 }
 
 TEST_CASE("the soft hand-over: the jamming search from a hard-sphere state finds phi_J above phi_g") {
@@ -53,4 +56,40 @@ TEST_CASE("the soft hand-over: the jamming search from a hard-sphere state finds
   CHECK(res.status == jamming_status::converged);
   CHECK(res.phi_j > 0.6);
   CHECK(res.phi_j < 0.7);
+}
+
+TEST_CASE("the PD swap preparation reaches phi_g exactly, keeps the diameters as a set, and samples the BMCSL pressure") {
+  const auto d0 = paper_polydisperse<double>(300, 7).diameters();
+  auto sys = random_hard_spheres<3>(d0, 0.40, 8);
+  pd_swap_parameters p;
+  p.growth_rate = 1e-2;
+  p.cycles = 40;
+  const auto r = prepare_pd_swap(sys, 0.45, p, 9);
+  CHECK(r.compression.status == edmd_status::packing_fraction_reached);
+  CHECK(double(sys.packing_fraction()) == doctest::Approx(0.45).epsilon(1e-9));
+  CHECK(r.equilibration.cycles == 40);
+  CHECK(r.equilibration.mc.swap_accepted > 0);
+  auto a = d0, b = sys.diameters();  // swaps permute the diameters among the particles; LS keeps their unit
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  for (std::size_t i = 0; i < a.size(); ++i) REQUIRE(b[i] == doctest::Approx(a[i]).epsilon(1e-12));
+  CHECK(sys.min_gap_ratio() >= 1 - 1e-12);
+  // the second half's pressure is the equilibrium one: BMCSL within 4 sigma plus its 1% bias at N = 300
+  const double z = bmcsl_reduced_pressure(sys.diameters(), 0.45);
+  const auto& h = r.pressure_second_half;
+  CHECK(std::abs(h.mean - z) < 4 * h.error + 0.01 * z);
+  CHECK(std::abs(r.pressure_first_half.mean - h.mean) < 4 * std::hypot(r.pressure_first_half.error, h.error) + 0.01 * z);
+}
+
+TEST_CASE("the PD swap preparation reports an LS compression that jams below phi_g instead of running on") {
+  auto sys = random_hard_spheres<3>(paper_polydisperse<double>(500, 10).diameters(), 0.50, 11);
+  pd_swap_parameters p;
+  p.growth_rate = 0.1;       // far too fast: the packing jams long before phi_g = 0.74
+  p.stall_pressure = 200;
+  const auto r = prepare_pd_swap(sys, 0.74, p, 12);
+  CHECK(r.compression.status == edmd_status::pressure_reached);
+  CHECK(r.compression.packing_fraction < 0.74);
+  CHECK(r.equilibration.cycles == 0);
+  CHECK(sys.min_gap_ratio() >= 1 - 1e-12);
+  CHECK_THROWS_AS(prepare_pd_swap(sys, 1.2, p, 12), invalid_input);
 }

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <vector>
 
 #include "../core/error.hpp"
@@ -154,7 +155,9 @@ struct compression_result {
   }
 };
 
-/// Lubachevsky-Stillinger compression of sys until the first goal (phi or beta P / rho).
+/// Lubachevsky-Stillinger compression of sys until the first goal (phi or beta P / rho). The
+/// diameters grow during LS; at the end box and positions are scaled instead
+/// (hard_sphere_system::scale_lengths), so the diameters keep their unit (BD: 1.0 and 1.4).
 template <int Dim, class S>
 compression_result compress_hard_spheres(hard_sphere_system<Dim, S>& sys, const compression_goal& goal, std::uint64_t seed) {
   if (!(goal.growth_rate > 0)) detail::throw_invalid("growth rate is ", goal.growth_rate, "; compression needs > 0");
@@ -166,12 +169,17 @@ compression_result compress_hard_spheres(hard_sphere_system<Dim, S>& sys, const 
   ep.growth_rate = goal.growth_rate;
   ep.rescale_every = goal.rescale_every;
   ep.seed = seed;
-  edmd<Dim, S> md(sys, ep);
-  edmd_stop stop;
-  stop.packing_fraction = goal.packing_fraction;
-  stop.reduced_pressure = goal.reduced_pressure;
-  stop.collisions = goal.max_collisions;
-  const auto r = md.run(stop);
+  const S size_before = std::accumulate(sys.diameters().begin(), sys.diameters().end(), S(0));
+  edmd_result r;
+  {
+    edmd<Dim, S> md(sys, ep);
+    edmd_stop stop;
+    stop.packing_fraction = goal.packing_fraction;
+    stop.reduced_pressure = goal.reduced_pressure;
+    stop.collisions = goal.max_collisions;
+    r = md.run(stop);
+  }
+  sys.scale_lengths(size_before / std::accumulate(sys.diameters().begin(), sys.diameters().end(), S(0)));
   compression_result out;
   out.status = r.status;
   out.packing_fraction = double(sys.packing_fraction());
@@ -209,9 +217,11 @@ compression_result prepare_bd_thermal(hard_sphere_system<Dim, S>& sys, const bd_
 }
 
 struct pd_swap_parameters {
-  double growth_rate = 1e-2;  ///< LS rate up to phi_g
-  long cycles = 200;          ///< hybrid cycles at phi_g
-  hybrid_parameters hybrid;
+  double growth_rate = 1e-3;      ///< LS rate up to phi_g
+  double stall_pressure = 1000;   ///< the LS compression fails if beta P / rho reaches this first
+  long cycles = 200;              ///< hybrid cycles at phi_g
+  long max_collisions = 2000000000;
+  hybrid_parameters hybrid;       ///< its two seeds are replaced by ones drawn from the call's seed
 };
 
 struct pd_swap_result {
@@ -221,21 +231,30 @@ struct pd_swap_result {
 };
 
 /// Methods (ii): LS compression to phi_g (skipped if the system is already there), then
-/// `cycles` hybrid cycles at phi_g. Stationary when the two halves' pressures agree.
+/// `cycles` hybrid cycles at phi_g. Stationary when the two halves' pressures agree. The
+/// compression has failed (reached() false, no hybrid run) when it stops on anything but phi_g:
+/// a pressure of stall_pressure first means LS jammed the system below phi_g.
 template <int Dim, class S>
 pd_swap_result prepare_pd_swap(hard_sphere_system<Dim, S>& sys, double phi_g, const pd_swap_parameters& p, std::uint64_t seed) {
+  if (!(phi_g > 0 && phi_g < 1)) detail::throw_invalid("phi_g is ", phi_g, "; it must lie in (0, 1)");
+  if (p.cycles < 2) detail::throw_invalid("hybrid cycles are ", p.cycles, "; the stationarity check needs >= 2");
   pd_swap_result out;
   if (phi_g > double(sys.packing_fraction()) * (1 + 1e-12)) {
     compression_goal g;
     g.packing_fraction = phi_g;
+    g.reduced_pressure = p.stall_pressure;
     g.growth_rate = p.growth_rate;
+    g.max_collisions = p.max_collisions;
     out.compression = compress_hard_spheres(sys, g, seed);
-    if (!out.compression.reached()) return out;
+    if (out.compression.status != edmd_status::packing_fraction_reached) return out;
   } else {
     out.compression.status = edmd_status::packing_fraction_reached;
     out.compression.packing_fraction = double(sys.packing_fraction());
   }
-  hybrid<Dim, S> h(sys, p.hybrid);
+  hybrid_parameters hp = p.hybrid;
+  hp.md.seed = seed + 0x51ed;
+  hp.mc.seed = seed + 0x5a4b;
+  hybrid<Dim, S> h(sys, hp);
   h.mc().adapt(50);
   std::vector<double> z1, z2;
   const long half = std::max(1L, p.cycles / 2), block = std::max(1L, half / 10);

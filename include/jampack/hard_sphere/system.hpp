@@ -72,6 +72,14 @@ class hard_sphere_system {
     if (!(f > 0)) detail::throw_invalid("diameter scale factor is ", f, "; it must be > 0");
     for (auto& d : m_d) d *= f;
   }
+  /// Box, positions and diameters all times f: the same state in another length unit (phi,
+  /// every r_ij / D_ij and beta P / rho unchanged).
+  void scale_lengths(Scalar f) {
+    if (!(f > 0) || !std::isfinite(double(f))) detail::throw_invalid("length scale factor is ", f, "; it must be finite and > 0");
+    m_box = box_type((m_box.lengths() * f).eval());
+    m_x *= f;
+    scale_diameters(f);
+  }
 
   /// phi = (1/V) sum_i v_d(D_i / 2).
   Scalar packing_fraction() const {
