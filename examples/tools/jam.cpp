@@ -1,10 +1,12 @@
 // jampack-jam: jamming densities by the compression/decompression search of the paper's SI,
-// over independent samples in parallel; optionally with hard-sphere MC preparation (Methods i),
+// over independent samples in parallel; optionally from thermal hard-sphere states (Methods i and ii),
 // mechanical annealing by cyclic shear, and the isotropic equation of state.
 //
 //   jampack-jam --dim 3 --sizes bd --N 2000 --samples 8
 //   jampack-jam --N 500 --samples 4 --anneal-phi 0.655 --anneal-amplitude 0.07
 //   jampack-jam --N 500 --samples 4 --eos-to 0.70 --csv eos.csv
+//   jampack-jam --sizes bd --N 2000 --samples 8 --prepare thermal   (Methods i: HS MC at 0.363, LS to beta P / rho = 1000)
+//   jampack-jam --sizes pd --N 1000 --samples 4 --prepare swap --phi-g 0.62   (Methods ii: swap-equilibrated at phi_g)
 //   jampack-jam --N 500 --trajectory search.xyz --every 100   (frames of the search, for OVITO)
 //   mpirun -np 4 jampack-jam --N 2000 --samples 16 --threads 2     (built with JAMPACK_MPI)
 
@@ -20,7 +22,13 @@ template <int Dim, class S, class Pot>
 tools::sample_result<Dim, S> run_sample(const tools::po::variables_map& vm, int k) {
   if (tools::interrupt_requested()) throw tools::interrupted();  // a sample not begun when the signal came
   tools::sample_result<Dim, S> out;
-  const auto record = tools::start_record<S>(vm, k);
+  const bool thermal = tools::thermal_start_asked(vm);  // the hard-sphere state is the start: no quench
+  const auto record = thermal ? tools::record_in<S>(tools::thermal_start_record<Dim>(vm, k, out.hs.emplace())) : tools::start_record<S>(vm, k);
+  if (thermal && !out.hs->reached()) {  // no state to search from: said, not hidden
+    out.status = "preparation_failed";
+    out.stage = sample_stage::done;
+    return out;
+  }
   auto header = tools::run_header<Dim, S>(vm, "jampack-jam", "jamming_search", record);
   header.emplace_back("sample", std::to_string(k));
   tools::run_checkpoint checkpoint(vm, header, k, vm["samples"].as<int>());
@@ -43,7 +51,7 @@ tools::sample_result<Dim, S> run_sample(const tools::po::variables_map& vm, int 
         out.mc_acceptance = r.mc.acceptance();
         out.search.result = r.jamming;
         out.search.phase = jamming_phase::done;
-      } else if (!vm.count("input")) {
+      } else if (!vm.count("input") && !thermal) {
         (void)rapid_quench(scene, x, minimizer, conv, S(vm["phi"].as<double>()));
       }
       if (out.stage == sample_stage::search) {
@@ -109,7 +117,7 @@ int jam(const tools::po::variables_map& vm, const tools::mpi_job& job) {
     for (const auto& r : results) csv.stream() << r.value.eos_rows;
     csv.commit();
   }
-  std::vector<double> phis, annealed;
+  std::vector<double> phis, annealed, hs_phis, hs_pressures;
   long evals = 0, mins = 0;
   bool all_ok = true;
   for (int k = 0; k < samples; ++k) {
@@ -117,6 +125,10 @@ int jam(const tools::po::variables_map& vm, const tools::mpi_job& job) {
     tools::sample_summary(r, results[std::size_t(k)].wall_s, k);
     if (!std::isnan(double(r.jamming().phi_j))) phis.push_back(double(r.jamming().phi_j));
     if (r.anneal) annealed.push_back(double(r.anneal->jamming.phi_j));
+    if (r.hs && r.hs->reached()) {
+      hs_phis.push_back(r.hs->phi);
+      hs_pressures.push_back(r.hs->beta_p_over_rho);
+    }
     evals += r.force_evals;
     mins += r.jamming().minimizations + (r.anneal ? r.anneal->jamming.minimizations : 0);
     all_ok = all_ok && r.status == "converged";
@@ -125,6 +137,8 @@ int jam(const tools::po::variables_map& vm, const tools::mpi_job& job) {
   tools::summary("samples", samples);
   tools::mean_summary("phi_J", phis);
   tools::mean_summary("phi_j_annealed", annealed);
+  tools::mean_summary("hs_phi", hs_phis);
+  tools::mean_summary("hs_beta_p_over_rho", hs_pressures);
   tools::summary("minimizations", mins);
   tools::summary("force_evals", evals);
   tools::summary("threads", threads);
@@ -152,6 +166,7 @@ int main(int argc, char** argv) {
         ("csv", tools::po::value<std::string>(), "equation of state, one row a compression step")
         ("output", tools::po::value<std::string>(), "final configuration(s); _k inserted per sample when --samples > 1");
     tools::add_preparation_options(desc);
+    tools::add_thermal_start_options(desc);
     tools::add_trajectory_options(desc, "--trajectory: a frame every this many minimizations of the search and the annealing (and the end)");
     tools::add_checkpoint_options(desc);
     tools::po::variables_map vm;
@@ -162,7 +177,9 @@ int main(int argc, char** argv) {
     tools::check_start_and_minimizer(vm);
     tools::check_checkpoint_options(vm);
     tools::require<double>(vm, "eos-to", tools::in_unit_interval, "it must lie in (0, 1)");
-    tools::require_name(vm, "prepare", [](const std::string& p) { return p == "random" || p == "hard-spheres"; }, "random or hard-spheres");
+    tools::require_name(vm, "prepare", [](const std::string& p) { return p == "random" || p == "hard-spheres" || p == "thermal" || p == "swap"; },
+                        "random, hard-spheres, thermal or swap");
+    tools::check_thermal_start(vm);
     return tools::dispatch(tools::start_dimension(vm), vm["precision"].as<std::string>(), vm["potential"].as<std::string>(),
                            [&]<int Dim, class S, class Pot>() { return jam<Dim, S, Pot>(vm, job); });
   });

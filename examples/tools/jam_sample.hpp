@@ -4,6 +4,7 @@
 // sample continues where the interrupted one stood.
 
 #include "checkpointing.hpp"
+#include "thermal_start.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -22,6 +23,7 @@ struct sample_result {
   jampack::annealing_state<Dim, S> annealing;       // with --anneal-phi
   std::optional<jampack::annealing_result<S>> anneal;
   double mc_acceptance = NAN;
+  std::optional<thermal_report> hs;                 // with --prepare thermal | swap
   long force_evals = 0;                             // of the stages done
   std::string status = "converged";
   std::string eos_rows;
@@ -39,6 +41,14 @@ void save_sample_result(jampack::checkpoint& cp, const sample_result<Dim, S>& r)
   cp.put_value("force_evals", r.force_evals);
   cp.put("status", r.status);
   cp.put("eos_rows", r.eos_rows);
+  cp.put_value("hs", r.hs.has_value());
+  if (!r.hs) return;
+  const auto& h = *r.hs;
+  for (auto [key, v] : {std::pair{"hs_phi", h.phi}, {"hs_beta_p", h.beta_p_over_rho}, {"hs_beta_p_error", h.beta_p_error},
+                        {"hs_first_half", h.first_half}, {"hs_first_half_error", h.first_half_error}, {"hs_swap_acceptance", h.swap_acceptance}})
+    cp.put_value(key, v);
+  cp.put_value("hs_collisions", h.collisions);
+  cp.put("hs_status", h.status);
 }
 template <int Dim, class S>
 void load_sample_result(const jampack::checkpoint& cp, sample_result<Dim, S>& r) {
@@ -52,6 +62,13 @@ void load_sample_result(const jampack::checkpoint& cp, sample_result<Dim, S>& r)
   r.force_evals = cp.get<long>("force_evals");
   r.status = cp.raw("status");
   r.eos_rows = cp.raw("eos_rows");
+  if (!cp.get<bool>("hs")) return;
+  auto& h = r.hs.emplace();
+  for (auto [key, v] : {std::pair{"hs_phi", &h.phi}, {"hs_beta_p", &h.beta_p_over_rho}, {"hs_beta_p_error", &h.beta_p_error},
+                        {"hs_first_half", &h.first_half}, {"hs_first_half_error", &h.first_half_error}, {"hs_swap_acceptance", &h.swap_acceptance}})
+    *v = cp.get<double>(key);
+  h.collisions = cp.get<long>("hs_collisions");
+  h.status = cp.raw("hs_status");
 }
 
 /// Everything of a sample and its scene into a checkpoint, and back.
@@ -108,6 +125,7 @@ void sample_summary(const sample_result<Dim, S>& r, double wall_s, int k) {
   auto emit = [](const std::string& key, const auto& v) { summary(key, v); };
   summarize(r.jamming(), p, emit);
   if (!std::isnan(r.mc_acceptance)) summary(p + "mc_acceptance", r.mc_acceptance);
+  if (r.hs) thermal_summary(*r.hs, p);
   if (r.anneal) summarize(*r.anneal, p, emit);
   summary(p + "wall_s", wall_s);
   summary(p + "status", r.status);

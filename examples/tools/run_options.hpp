@@ -74,8 +74,9 @@ inline jampack::jamming_parameters jamming_parameters_from(const po::variables_m
 inline void add_preparation_options(po::options_description& desc) {
   desc.add_options()
       ("prepare", po::value<std::string>()->default_value("random"),
-       "random (search from a random start at --phi, as the SI) | hard-spheres (Methods i: HS MC at 0.363, rapid compression, search)")
-      ("mc-sweeps", po::value<long>()->default_value(2000), "hard-spheres: MC sweeps at fixed step")
+       "random (search from a random start at --phi, as the SI) | hard-spheres (HS MC at 0.363, rapid T = 0 compression to --quench-phi, search) | "
+       "thermal (Methods i: HS MC at --hs-phi, LS compression to --until-pressure, search) | swap (Methods ii: LS to --phi-g, EDMD/swap-MC hybrid, search)")
+      ("mc-sweeps", po::value<long>()->default_value(2000), "hard-spheres, thermal: MC sweeps at fixed step")
       ("quench-phi", po::value<double>()->default_value(0.60), "hard-spheres: rapid compression target")
       ("anneal-phi", po::value<double>(), "mechanical annealing at this phi > phi_J, then search phi_j")
       ("anneal-amplitude", po::value<double>()->default_value(0.07), "annealing: cyclic strain amplitude")

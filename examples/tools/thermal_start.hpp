@@ -1,0 +1,141 @@
+#pragma once
+// The thermal starts of jampack-jam (--prepare thermal | swap): hard-sphere states made by the
+// paper's Methods (i) and (ii) (hard_sphere/preparation.hpp) and handed to the T = 0 jamming
+// search as a configuration record, from which the search compresses (no rapid quench). Both
+// are deterministic in the seed, so a resumed sample makes the same state again before it
+// reads its checkpoint.
+
+#include "run_options.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace tools {
+
+inline bool thermal_start_asked(const po::variables_map& vm) {
+  if (!vm.count("prepare")) return false;
+  const auto& p = vm["prepare"].as<std::string>();
+  return p == "thermal" || p == "swap";
+}
+
+/// What the thermal preparation of a sample reached (NaN where its method does not say).
+struct thermal_report {
+  double phi = NAN;                  ///< the hard-sphere state's packing fraction
+  double beta_p_over_rho = NAN;      ///< thermal: where LS stopped; swap: mean of the hybrid's second half
+  double beta_p_error = NAN;         ///< swap: its standard error
+  double first_half = NAN;           ///< swap: the first half's mean (stationarity)
+  double first_half_error = NAN;
+  double swap_acceptance = NAN;      ///< swap: of the hybrid's swap trials
+  long collisions = 0;               ///< EDMD collisions of the whole preparation
+  std::string status = "reached";    ///< reached | compression_<EDMD status> (the search is skipped)
+  bool reached() const { return status == "reached"; }
+  /// The two halves agree within 3 combined standard errors.
+  bool stationary() const { return !(std::abs(beta_p_over_rho - first_half) > 3 * std::hypot(beta_p_error, first_half_error)); }
+};
+
+inline void add_thermal_start_options(po::options_description& desc) {
+  desc.add_options()
+      ("phi-g", po::value<double>(), "swap: equilibrate PD hard spheres at this phi_g before the search")
+      ("hybrid-cycles", po::value<long>()->default_value(400), "swap: EDMD/swap-MC cycles at phi_g (1 time unit + 1 sweep each)")
+      ("p-swap", po::value<double>()->default_value(0.2), "swap: probability that an MC trial is a diameter swap")
+      ("hs-phi", po::value<double>()->default_value(0.363), "thermal: packing fraction of the MC equilibration")
+      ("until-pressure", po::value<double>()->default_value(1000), "thermal: LS compression until beta P / rho reaches this")
+      ("growth-rate", po::value<double>()->default_value(1e-3), "thermal, swap: LS growth rate g (dD/dt = g D)");
+}
+
+/// Refuses thermal-start options that cannot work, naming the value.
+inline void check_thermal_start(const po::variables_map& vm) {
+  if (!thermal_start_asked(vm)) {
+    if (vm.count("phi-g")) jampack::detail::throw_invalid("--phi-g is for --prepare swap (here --prepare ", vm["prepare"].as<std::string>(), ")");
+    return;
+  }
+  if (vm.count("input") || vm.count("inputs"))
+    jampack::detail::throw_invalid("--prepare ", vm["prepare"].as<std::string>(), " makes its own start; drop --input");
+  require<double>(vm, "growth-rate", [](double g) { return g > 0 && std::isfinite(g); }, "it must be finite and > 0");
+  if (vm["prepare"].as<std::string>() == "thermal") {
+    require<double>(vm, "hs-phi", [](double p) { return p > 0 && p < 0.55; }, "a fluid start must lie in (0, 0.55)");
+    require<double>(vm, "until-pressure", [](double z) { return z > 1; }, "a reduced pressure beta P / rho must be > 1");
+    require<long>(vm, "mc-sweeps", [](long s) { return s >= 0; }, "it must be >= 0");
+    return;
+  }
+  if (!vm.count("phi-g")) jampack::detail::throw_invalid("--prepare swap needs --phi-g (phi_g = 0 is --prepare random)");
+  require<double>(vm, "phi-g", [](double p) { return p > 0 && p < 0.7; }, "it must lie in (0, 0.7): above, hard spheres jam");
+  require<long>(vm, "hybrid-cycles", [](long c) { return c >= 2; }, "the stationarity check needs >= 2");
+  require<double>(vm, "p-swap", [](double p) { return p >= 0 && p <= 1; }, "it must lie in [0, 1]");
+}
+
+/// The record of sample k's thermal start: the diameters of the random start of that sample
+/// (--sizes, --N, seed --seed + k), prepared as --prepare says. The report says what it reached.
+template <int Dim>
+jampack::configuration_record<double> thermal_start_record(const po::variables_map& vm, int k, thermal_report& rep) {
+  using namespace jampack;
+  const auto seed = vm["seed"].as<std::uint64_t>() + std::uint64_t(k);
+  const auto d = random_record<double>(Dim, vm["sizes"].as<std::string>(), vm["N"].as<int>(), 0.3, seed).diameters;
+  const double rate = vm["growth-rate"].as<double>();
+  if (vm["prepare"].as<std::string>() == "thermal") {  // Methods (i)
+    auto sys = random_hard_spheres<Dim>(d, vm["hs-phi"].as<double>(), seed);
+    bd_thermal_parameters p;
+    p.sweeps = vm["mc-sweeps"].as<long>();
+    p.target_pressure = vm["until-pressure"].as<double>();
+    p.growth_rate = rate;
+    const auto r = prepare_bd_thermal(sys, p, seed);
+    rep.phi = r.packing_fraction;
+    rep.beta_p_over_rho = r.reduced_pressure;
+    rep.collisions = r.collisions;
+    if (!r.reached()) rep.status = std::string("compression_") + to_string(r.status);
+    return to_record(sys);
+  }
+  const double phi_g = vm["phi-g"].as<double>();  // Methods (ii)
+  auto sys = random_hard_spheres<Dim>(d, std::min(phi_g, 0.55), seed);
+  pd_swap_parameters p;
+  p.growth_rate = rate;
+  p.cycles = vm["hybrid-cycles"].as<long>();
+  p.hybrid.mc.p_swap = vm["p-swap"].as<double>();
+  const auto r = prepare_pd_swap(sys, phi_g, p, seed);
+  rep.phi = double(sys.packing_fraction());
+  rep.collisions = r.compression.collisions + r.equilibration.md.collisions;
+  if (r.compression.status != edmd_status::packing_fraction_reached) {
+    rep.status = std::string("compression_") + to_string(r.compression.status);
+    rep.beta_p_over_rho = r.compression.reduced_pressure;
+    return to_record(sys);
+  }
+  rep.beta_p_over_rho = r.pressure_second_half.mean;
+  rep.beta_p_error = r.pressure_second_half.error;
+  rep.first_half = r.pressure_first_half.mean;
+  rep.first_half_error = r.pressure_first_half.error;
+  rep.swap_acceptance = r.equilibration.mc.swap_acceptance();
+  return to_record(sys);
+}
+
+/// The record in scalar S (the hard-sphere protocols run in double; every value is exact in
+/// a longer S).
+template <class S>
+jampack::configuration_record<S> record_in(const jampack::configuration_record<double>& r) {
+  jampack::configuration_record<S> out;
+  out.dim = r.dim;
+  for (std::size_t a = 0; a < 3; ++a) out.lengths[a] = S(r.lengths[a]);
+  out.tilt = S(r.tilt);
+  out.strain = S(r.strain);
+  out.coords.assign(r.coords.begin(), r.coords.end());
+  out.diameters.assign(r.diameters.begin(), r.diameters.end());
+  out.types = r.types;
+  out.sizes_label = r.sizes_label;
+  return out;
+}
+
+/// The summary lines of sample k's thermal start.
+inline void thermal_summary(const thermal_report& r, const std::string& prefix) {
+  summary(prefix + "hs_phi", r.phi);
+  summary(prefix + "hs_beta_p_over_rho", r.beta_p_over_rho);
+  if (!std::isnan(r.beta_p_error)) {
+    summary(prefix + "hs_beta_p_over_rho_error", r.beta_p_error);
+    summary(prefix + "hs_beta_p_over_rho_first_half", r.first_half);
+    summary(prefix + "hs_stationary", r.stationary() ? "yes" : "no");
+    summary(prefix + "hs_swap_acceptance", r.swap_acceptance);
+  }
+  summary(prefix + "hs_collisions", r.collisions);
+  summary(prefix + "hs_status", r.status);
+}
+
+}  // namespace tools

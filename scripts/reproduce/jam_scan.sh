@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Jamming densities from thermal hard-sphere starts over samples and control values (paper
+# Methods (i) and (ii); issue 10):
+#   PREPARE=thermal (default): for every LS growth rate g and sample k, jampack-jam makes 3D
+#     hard spheres (--sizes SIZES, default bd) at phi = 0.363 (MC), compresses them by LS at rate g
+#     until beta P / rho = 1000, and runs the SI's T = 0 search; files thermal_<sizes>_N<N>_g<g>_s<seed>.*
+#   PREPARE=swap: for every phi_g, PD (default) hard spheres compressed by LS (g = 1e-3) to phi_g,
+#     HYBRID_CYCLES (400) EDMD/swap-MC cycles there, then the search; files swap_<sizes>_N<N>_phig<phi_g>_s<seed>.*
+#   PREPARE=random: the values are ignored (one run per sample, the SI's random start)
+# FIRE, max |f| < 1e-14 at every density (the programs' defaults). One summary (.txt) and the
+# packing at phi_J (.data) per run, written when the run ends; a run whose .txt exists is
+# skipped, so a scan resumes where it stopped and sample ranges split across sessions (SEED, SAMPLES).
+#   N=500 SAMPLES=2 JOBS=1 scripts/reproduce/jam_scan.sh OUTDIR "1 1e-1 1e-2 1e-3"
+#   PREPARE=swap N=1000 SAMPLES=4 scripts/reproduce/jam_scan.sh OUTDIR "0.55 0.60 0.62 0.63 0.64"
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+bin=${BIN:-build/bin}
+out=$1
+values=${2:-0}
+n=${N:-500}; samples=${SAMPLES:-8}; seed=${SEED:-1}; jobs=${JOBS:-2}
+prepare=${PREPARE:-thermal}; cycles=${HYBRID_CYCLES:-400}
+case $prepare in
+  thermal) sizes=${SIZES:-bd} ;;
+  swap) sizes=${SIZES:-pd} ;;
+  random) sizes=${SIZES:-bd}; values=0 ;;
+  *) echo "jam_scan.sh: PREPARE is '$prepare'; it must be thermal, swap or random" >&2; exit 2 ;;
+esac
+mkdir -p "$out"
+one() {  # value seed
+  local f opts
+  case $prepare in
+    thermal) f="$out/thermal_${sizes}_N${n}_g$1_s$2"; opts=(--prepare thermal --growth-rate "$1") ;;
+    swap) f="$out/swap_${sizes}_N${n}_phig$1_s$2"; opts=(--prepare swap --phi-g "$1" --hybrid-cycles "$cycles") ;;
+    random) f="$out/random_${sizes}_N${n}_s$2"; opts=() ;;
+  esac
+  [ -s "$f.txt" ] && return 0
+  "$bin/jampack-jam" --dim 3 --sizes "$sizes" --N "$n" --seed "$2" --threads 1 --quiet "${opts[@]}" \
+    --output "$f.data" > "$f.txt.partial" 2> "$f.log" || true
+  mv "$f.txt.partial" "$f.txt"
+  echo "$prepare $1 seed=$2: $(grep -E '^(phi_J_mean|hs_phi_mean|hs_beta_p_over_rho_mean|wall_s|status):' "$f.txt" | tr '\n' ' ')"
+}
+export -f one; export out n bin prepare sizes cycles
+for v in $values; do for ((k = seed; k < seed + samples; ++k)); do echo "$v $k"; done; done |
+  xargs -P "$jobs" -n 2 bash -c 'one "$@"' _

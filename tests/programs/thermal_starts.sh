@@ -1,0 +1,32 @@
+# jampack-jam from thermal hard-sphere starts as a user runs it: --prepare thermal (Methods i:
+# MC at 0.363, LS to a reduced pressure) and --prepare swap (Methods ii: LS to phi_g, the
+# EDMD/swap-MC hybrid there), each handed to the T = 0 search; the same seed makes the same
+# packing twice (a resumed sample relies on it); and the refusals of options that cannot work.
+. "$(dirname "$0")/lib.sh"
+JAM=$BIN/jampack-jam
+quick=(--dphi-min 1e-4 --final-cycle false --quiet)
+"$JAM" --sizes bd --N 250 --seed 3 --prepare thermal --until-pressure 30 --growth-rate 1e-2 --mc-sweeps 100 "${quick[@]}" \
+  --output t.data > t.txt 2> t.err
+check "thermal start exit" $? "v == 0"
+check "LS stopped at its reduced pressure" "$(value_of sample_0_hs_beta_p_over_rho t.txt)" "v >= 30 && v < 60"
+check "the hard-sphere state is a dense fluid" "$(value_of sample_0_hs_phi t.txt)" "v > 0.55 && v < 0.64"
+check "phi_J lies above the hard-sphere state it was searched from" "$(value_of sample_0_phi_J t.txt)" "v > $(value_of sample_0_hs_phi t.txt) && v < 0.70"
+check "thermal start converged" "$(value_of status t.txt)" "\"$(value_of status t.txt)\" == \"converged\""
+grep -q '^sample_0_hs_status: reached$' t.txt && echo "ok: hs_status reached" || { echo "FAIL: no hs_status reached"; failures=$((failures + 1)); }
+"$JAM" --sizes bd --N 250 --seed 3 --prepare thermal --until-pressure 30 --growth-rate 1e-2 --mc-sweeps 100 "${quick[@]}" \
+  --output t2.data > t2.txt 2> t2.err
+same_bits "the same seed prepares and jams the same packing" t.txt t2.txt
+same_bits "the same packing file" t.data t2.data
+"$JAM" --sizes pd --N 250 --seed 4 --prepare swap --phi-g 0.50 --hybrid-cycles 10 "${quick[@]}" > s.txt 2> s.err
+check "swap start exit" $? "v == 0"
+check "equilibrated at phi_g exactly" "$(value_of sample_0_hs_phi s.txt)" "v > 0.5 - 1e-9 && v < 0.5 + 1e-9"
+check "swap trials were accepted" "$(value_of sample_0_hs_swap_acceptance s.txt)" "v > 0 && v < 1"
+check "phi_g = 0.50 fluid pressure (BMCSL ~ 11.7 for this PD)" "$(value_of sample_0_hs_beta_p_over_rho s.txt)" "v > 10.5 && v < 13"
+check "phi_J above phi_g" "$(value_of sample_0_phi_J s.txt)" "v > 0.6 && v < 0.70"
+expect_fail "--prepare swap needs --phi-g" out.data "$JAM" --prepare swap --output out.data
+expect_fail "--phi-g is 0.75" out.data "$JAM" --prepare swap --phi-g 0.75 --output out.data
+expect_fail "--phi-g is for --prepare swap" out.data "$JAM" --phi-g 0.6 --output out.data
+expect_fail "drop --input" out.data "$JAM" --prepare thermal --input t.data --output out.data
+expect_fail "--until-pressure is 0.5" out.data "$JAM" --prepare thermal --until-pressure 0.5 --output out.data
+expect_fail "--growth-rate is -1" out.data "$JAM" --prepare thermal --growth-rate -1 --output out.data
+finish
