@@ -137,6 +137,7 @@ int jam(const tools::po::variables_map& vm, const tools::mpi_job& job) {
   tools::summary("samples", samples);
   tools::mean_summary("phi_J", phis);
   tools::mean_summary("phi_j_annealed", annealed);
+  if (tools::thermal_start_asked(vm)) tools::summary("hs_growth_rate", tools::growth_rate_of(vm));
   tools::mean_summary("hs_phi", hs_phis);
   tools::mean_summary("hs_beta_p_over_rho", hs_pressures);
   tools::summary("minimizations", mins);

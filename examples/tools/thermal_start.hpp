@@ -41,7 +41,17 @@ inline void add_thermal_start_options(po::options_description& desc) {
       ("p-swap", po::value<double>()->default_value(0.2), "swap: probability that an MC trial is a diameter swap")
       ("hs-phi", po::value<double>()->default_value(0.363), "thermal: packing fraction of the MC equilibration")
       ("until-pressure", po::value<double>()->default_value(1000), "thermal: LS compression until beta P / rho reaches this")
-      ("growth-rate", po::value<double>()->default_value(1e-3), "thermal, swap: LS growth rate g (dD/dt = g D)");
+      ("growth-rate", po::value<double>(), "thermal, swap: LS growth rate g (dD/dt = g D); default 3e-2 (thermal), 1e-3 (swap)");
+}
+
+/// The LS growth rates the programs default to. thermal: the paper's "rapid" compression; g sets
+/// phi_J (BD N = 500: 0.643 at g = 1 and 0.1, 0.648 at 3e-2, 0.651 at 1e-2, 0.657 at 1e-3;
+/// docs/hard_spheres.md), and 3e-2 is the rate whose phi_J sits at the paper's 0.648. swap: slow
+/// enough that LS reaches phi_g <= 0.64 of PD without jamming on the way.
+inline constexpr double thermal_growth_rate = 3e-2, swap_growth_rate = 1e-3;
+inline double growth_rate_of(const po::variables_map& vm) {
+  if (vm.count("growth-rate")) return vm["growth-rate"].as<double>();
+  return vm["prepare"].as<std::string>() == "thermal" ? thermal_growth_rate : swap_growth_rate;
 }
 
 /// Refuses thermal-start options that cannot work, naming the value.
@@ -72,7 +82,7 @@ jampack::configuration_record<double> thermal_start_record(const po::variables_m
   using namespace jampack;
   const auto seed = vm["seed"].as<std::uint64_t>() + std::uint64_t(k);
   const auto d = random_record<double>(Dim, vm["sizes"].as<std::string>(), vm["N"].as<int>(), 0.3, seed).diameters;
-  const double rate = vm["growth-rate"].as<double>();
+  const double rate = growth_rate_of(vm);
   if (vm["prepare"].as<std::string>() == "thermal") {  // Methods (i)
     auto sys = random_hard_spheres<Dim>(d, vm["hs-phi"].as<double>(), seed);
     bd_thermal_parameters p;

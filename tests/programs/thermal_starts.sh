@@ -23,6 +23,7 @@ check "equilibrated at phi_g exactly" "$(value_of sample_0_hs_phi s.txt)" "v > 0
 check "swap trials were accepted" "$(value_of sample_0_hs_swap_acceptance s.txt)" "v > 0 && v < 1"
 check "phi_g = 0.50 fluid pressure (BMCSL ~ 11.7 for this PD)" "$(value_of sample_0_hs_beta_p_over_rho s.txt)" "v > 10.5 && v < 13"
 check "phi_J above phi_g" "$(value_of sample_0_phi_J s.txt)" "v > 0.6 && v < 0.70"
+check "swap compresses to phi_g at the slow default rate" "$(value_of hs_growth_rate s.txt)" "v == 1e-3"
 expect_fail "--prepare swap needs --phi-g" out.data "$JAM" --prepare swap --output out.data
 expect_fail "--phi-g is 0.75" out.data "$JAM" --prepare swap --phi-g 0.75 --output out.data
 expect_fail "--phi-g is for --prepare swap" out.data "$JAM" --phi-g 0.6 --output out.data
