@@ -5,8 +5,9 @@ per control value (the LS rate g of --prepare thermal, phi_g of --prepare swap, 
 search started from (its phi and beta P / rho) and what every run ended with. A run that did not
 end `converged` is listed and left out of the means, never hidden.
 
-usage: analyze_jam_scan.py OUTDIR [summary.csv [plot.png]]     (markdown on stdout; the plot: phi_J against
-the control value, sample means with their standard errors and every sample)
+usage: analyze_jam_scan.py OUTDIR [summary.csv [STEM.png]]     (markdown on stdout; STEM_<prepare>.png for
+every preparation scanned over two values or more: phi_J against the control value, sample means
+with their standard errors and every sample)
 """
 import glob
 import math
@@ -77,8 +78,12 @@ def main():
     if len(sys.argv) > 2:
         with open(sys.argv[2], "w") as f:
             f.write("\n".join(csv) + "\n")
-    if len(sys.argv) > 3 and points:
-        plot(points, sys.argv[3], control)
+    if len(sys.argv) > 3:  # one plot per preparation scanned over two values or more: STEM_<prepare>.png
+        stem = sys.argv[3][:-4] if sys.argv[3].endswith(".png") else sys.argv[3]
+        for prepare in sorted({p[0] for p in points}):
+            mine = [p for p in points if p[0] == prepare]
+            if len(mine) >= 2:
+                plot(mine, f"{stem}_{prepare}.png", control)
 
 
 def plot(points, path, control):

@@ -11,6 +11,8 @@
 #   s2        mechanical annealing at phi_a = 0.650, 0.653, 0.656 (gamma_max 0.07, dgamma 1e-3,
 #             up to 2000 cycles) and phi_j of every annealed packing (SI Fig. S2)
 #   fig1      shear jamming of the s2 packings at constant volume, dgamma 1e-4 (runs s2 first)
+#   phi-j     jamming densities: random starts (BD, PD), the BD thermal start (Methods i, LS rate
+#             3e-2 to beta P / rho = 1000) and the PD swap starts over phi_g (Methods ii)
 #   all       all of the above
 # Scales: smoke (N = 64, 2 samples: checks the pipeline in seconds, no physics), quick (N = 500,
 # 8 samples, P >= 1e-4, gamma to 1.5 at dgamma 1e-3: table-s1 3,200 CPU-s, about 30 min of 2
@@ -21,11 +23,11 @@
 # skipped when its summary exists, so a target resumes where it stopped. MPIRUN (e.g.
 # "mpirun -np 16", a build with JAMPACK_MPI) spreads jampack-jam's samples over ranks. Figures (PNG) and
 # tables (CSV, markdown on stdout) are made at the end from whatever runs are there.
-# The phase diagrams (Fig. 4, S10), the peak stress (S11), the isotropic EOS (P_0'), the PD rows
-# (thermal hard-sphere preparation) and the gamma_max scan (S12) have no target yet.
+# The phase diagrams (Fig. 4, S10), the peak stress (S11), the isotropic EOS (P_0'), the PD shear
+# rows and the gamma_max scan (S12) have no target yet.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-target=${1:?usage: scripts/reproduce.sh table-s1|fig2|s4|fig3a|s2|fig1|all [--scale smoke|quick|paper] [--jobs J]}
+target=${1:?usage: scripts/reproduce.sh table-s1|fig2|s4|fig3a|s2|fig1|phi-j|all [--scale smoke|quick|paper] [--jobs J]}
 shift
 scale=quick
 jobs=2
@@ -37,9 +39,12 @@ while [ $# -gt 0 ]; do
   esac
 done
 case $scale in
-  smoke) n=64; samples=2; pressures="1e-3 1e-2 1e-1"; phis_cv="0.66 0.70"; gmax=0.3; dg_cp=1e-3; cycles=5; gmax_cv=0.05 ;;
-  quick) n=500; samples=8; pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3 ;;
-  paper) n=2000; samples=20; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=2; dg_cp=1e-4; cycles=2000; gmax_cv=0.3 ;;
+  smoke) n=64; samples=2; pressures="1e-3 1e-2 1e-1"; phis_cv="0.66 0.70"; gmax=0.3; dg_cp=1e-3; cycles=5; gmax_cv=0.05
+         jam_n=250; jam_samples=1; swap_n=250; swap_samples=1; phis_g="0.50" ;;
+  quick) n=500; samples=8; pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3
+         jam_n=500; jam_samples=8; swap_n=500; swap_samples=4; phis_g="0.55 0.60 0.62 0.63 0.64" ;;
+  paper) n=2000; samples=20; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=2; dg_cp=1e-4; cycles=2000; gmax_cv=0.3
+         jam_n=2000; jam_samples=8; swap_n=1000; swap_samples=4; phis_g="0.55 0.60 0.62 0.63 0.64" ;;
   *) echo "reproduce.sh: --scale is '$scale'; it must be smoke, quick or paper" >&2; exit 2 ;;
 esac
 case $jobs in '' | *[!0-9]* | 0) echo "reproduce.sh: --jobs is '$jobs'; it must be an integer >= 1" >&2; exit 2 ;; esac
@@ -94,11 +99,22 @@ fig1() {
   $py scripts/analyze_shear_jamming.py "$dir" "$dir/fig1.png" | tee "$dir/fig1.md"
 }
 
+phi_j() {
+  local dir=$root/phi-j
+  for sizes in bd pd; do  # the SI's random starts
+    PREPARE=random SIZES=$sizes N=$jam_n SAMPLES=$jam_samples JOBS=$jobs BIN=$bin scripts/reproduce/jam_scan.sh "$dir"
+  done
+  PREPARE=thermal N=$jam_n SAMPLES=$jam_samples JOBS=$jobs BIN=$bin scripts/reproduce/jam_scan.sh "$dir" 3e-2  # Methods (i)
+  PREPARE=swap N=$swap_n SAMPLES=$swap_samples JOBS=$jobs BIN=$bin scripts/reproduce/jam_scan.sh "$dir" "$phis_g"  # Methods (ii)
+  $py scripts/analyze_jam_scan.py "$dir" "$dir/phi_j.csv" "$dir/phi_j.png" | tee "$dir/phi_j.md"
+}
+
 case $target in
   table-s1 | fig2 | s4) table_s1 ;;
   fig3a) fig3a ;;
   s2) s2 ;;
   fig1) fig1 ;;
-  all) fig3a; fig1 ;;
-  *) echo "reproduce.sh: target '$target' is not one of table-s1, fig2, s4, fig3a, s2, fig1, all (see docs/reproduction.md for the open ones)" >&2; exit 2 ;;
+  phi-j) phi_j ;;
+  all) fig3a; fig1; phi_j ;;
+  *) echo "reproduce.sh: target '$target' is not one of table-s1, fig2, s4, fig3a, s2, fig1, phi-j, all (see docs/reproduction.md for the open ones)" >&2; exit 2 ;;
 esac
