@@ -26,6 +26,19 @@ def summary(path):
     return out
 
 
+def bmcsl_pd(phi):
+    """BMCSL beta P / rho of the paper's PD model, P(D) ~ D^-3 on [0.725, 0.725 / 0.45], from the
+    distribution's exact moments (a finite sample's moments differ by < 1%): the equilibrium
+    fluid's pressure that a swap-equilibrated state at phi_g should show."""
+    a = 0.725
+    b = a / 0.45
+    c = 2 / (a ** -2 - b ** -2)
+    m1, m2, m3 = c * (1 / a - 1 / b), c * math.log(b / a), c * (b - a)
+    x0 = 6 * phi / (math.pi * m3) * math.pi / 6
+    x1, x2, x3 = x0 * m1, x0 * m2, phi
+    return 1 / (1 - x3) + 3 * x1 * x2 / (x0 * (1 - x3) ** 2) + x2 ** 3 * (3 - x3) / (x0 * (1 - x3) ** 3)
+
+
 def mean_sem(values):
     n = len(values)
     if n == 0:
@@ -50,8 +63,8 @@ def main():
         sys.exit(f"analyze_jam_scan.py: no run summaries in {sys.argv[1]}")
     control = {"thermal": "g (LS rate)", "swap": "phi_g", "random": "-"}
     print(f"| prepare | sizes | N | {' / '.join(sorted({control[k[0]] for k in rows}))} | samples (converged) | phi_J mean +- sem | "
-          "phi_J per seed | hs phi mean | hs beta P / rho mean | wall s (mean, loaded machine) | not converged |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          "phi_J per seed | hs phi mean | hs beta P / rho mean | BMCSL (PD swap) | hs stationary | wall s (mean, loaded machine) | not converged |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     points = []
     csv = ["prepare,sizes,N,value,seed,status,phi_J,hs_phi,hs_beta_p_over_rho,hs_stationary,wall_s"]
     key_order = sorted(rows, key=lambda k: (k[0], k[1], k[2], float(k[3]) if k[3] != "-" else 0))
@@ -67,8 +80,10 @@ def main():
         hs_z = mean_sem([float(s["hs_beta_p_over_rho_mean"]) for s in ok if "hs_beta_p_over_rho_mean" in s])[0]
         wall = mean_sem([float(s["wall_s"]) for _, s in runs if "wall_s" in s])[0]
         per_seed = ", ".join(f"{seed}: {float(s['phi_J_mean']):.4f}" for seed, s in runs if s.get("status") == "converged")
+        bm = f"{bmcsl_pd(float(value)):.2f}" if prepare == "swap" and sizes == "pd" else "-"
+        stationary = "/".join(s.get("sample_0_hs_stationary", "-") for _, s in runs)
         print(f"| {prepare} | {sizes} | {n} | {value} | {len(runs)} ({len(ok)}) | {m:.4f} +- {e:.4f} | {per_seed} | "
-              f"{hs_phi:.4f} | {hs_z:.0f} | {wall:.0f} | {'; '.join(bad) or '-'} |")
+              f"{hs_phi:.4f} | {hs_z:.2f} | {bm} | {stationary} | {wall:.0f} | {'; '.join(bad) or '-'} |")
         if value != "-":
             points.append((prepare, float(value), m, e, phis, f"{sizes.upper()}, N = {n}, {len(ok)} samples"))
         for seed, s in runs:
