@@ -113,8 +113,11 @@ def plot(points, path, control):
                 capsize=3, label="sample mean +- sem")
     if points[0][0] == "thermal":
         ax.set_xscale("log")
-    ax.axhline(0.648 if points[0][0] == "thermal" else 0.655, color="C3", ls="--", lw=1,
-               label="paper: 0.648 (BD)" if points[0][0] == "thermal" else "paper: 0.655 (PD, phi_g = 0)")
+    if points[0][0] == "thermal":
+        ax.axhline(0.648, color="C3", ls="--", lw=1, label="paper: 0.648 (BD)")
+    else:
+        ax.axhline(0.655, color="C3", ls="--", lw=1, label="paper: 0.655 (PD, phi_g = 0)")
+        ax.axhline(0.689, color="C2", ls=":", lw=1, label="paper: 0.689 (PD, Fig. 2d)")
     ax.set_title(f"--prepare {points[0][0]}: " + "; ".join(sorted({p[5] for p in points})), fontsize=9)
     ax.set_xlabel(control[points[0][0]])
     ax.set_ylabel("phi_J")
