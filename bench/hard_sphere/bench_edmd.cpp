@@ -74,17 +74,24 @@ BENCHMARK_TEMPLATE(BM_edmd, edmd_default)->Apply(against_n)->Unit(benchmark::kMi
 BENCHMARK_TEMPLATE(BM_edmd, edmd_default)->Apply(against_phi)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_TEMPLATE(BM_edmd, edmd_heap)->Args({32000, 40})->Args({1000000, 40})->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// Args: N, 100 phi, neighbour list (1) or cells only (0): the two routes run the same chain
+// (tests/hard_sphere/swap_mc.test.cpp), so their ratio is the list's speed-up alone.
 void BM_swap_mc_trials(benchmark::State& state) {
   const auto n = static_cast<index_type>(state.range(0));
-  auto sys = start(n, 0.55, true);  // PD, as the paper swaps
+  auto sys = start(n, double(state.range(1)) / 100, true);  // PD, as the paper swaps
   swap_mc_parameters p;
+  if (state.range(2) == 0) p.skin = 0;
   swap_mc<3> mc(sys, p);
+  mc.adapt(20);
+  mc.reset_statistics();
   long trials = 0;
   for (auto _ : state) trials += mc.run(20).trials;
   state.counters["trials/s"] = benchmark::Counter(double(trials), benchmark::Counter::kIsRate);
   state.counters["swap_acceptance"] = mc.statistics().swap_acceptance();
+  state.counters["list_builds_per_sweep"] = double(mc.list_builds()) / (double(trials) / double(n));
 }
-BENCHMARK(BM_swap_mc_trials)->Arg(4000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_swap_mc_trials)->Args({4000, 55, 1})->Args({4000, 55, 0})->Args({4000, 58, 1})->Args({4000, 58, 0})
+    ->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -99,6 +99,7 @@ int run(const tools::po::variables_map& vm) {
   // the fixed-density run first (e.g. BD: MC at 0.363), then the compression if asked
   tools::progress_line progress;
   const auto res = sample_hard_spheres(sys, sp);
+  const double sampled_phi = double(sys.packing_fraction());  // where beta_p_over_rho and bmcsl belong
   std::cerr << "jampack-hs: " << vm["method"].as<std::string>() << " done in " << progress.elapsed() << " s\n";
   bool reached = res.ok;
   std::string status = res.status;
@@ -120,10 +121,11 @@ int run(const tools::po::variables_map& vm) {
   tools::summary("dim", Dim);
   tools::summary("method", vm["method"].as<std::string>());
   tools::summary("phi", sys.packing_fraction());
+  if (compress) tools::summary("sampled_phi", sampled_phi);
   tools::summary("beta_p_over_rho", res.pressure.mean);
   tools::summary("beta_p_over_rho_error", res.pressure.error);
-  if constexpr (Dim == 3) tools::summary("bmcsl", bmcsl_reduced_pressure(sys.diameters(), double(sys.packing_fraction())));
-  else tools::summary("henderson_santos", disk_reduced_pressure(sys.diameters(), double(sys.packing_fraction())));
+  if constexpr (Dim == 3) tools::summary("bmcsl", bmcsl_reduced_pressure(sys.diameters(), sampled_phi));
+  else tools::summary("henderson_santos", disk_reduced_pressure(sys.diameters(), sampled_phi));
   tools::summary("mean_free_time", res.mean_free_time);
   tools::summary("collisions", res.collisions);
   tools::summary("collisions_per_second", res.collisions_per_second);

@@ -48,6 +48,8 @@ void save_sample_result(jampack::checkpoint& cp, const sample_result<Dim, S>& r)
                         {"hs_first_half", h.first_half}, {"hs_first_half_error", h.first_half_error}, {"hs_swap_acceptance", h.swap_acceptance}})
     cp.put_value(key, v);
   cp.put_value("hs_collisions", h.collisions);
+  cp.put_value("hs_swap_sweeps", h.swap_sweeps);
+  cp.put_value("hs_rungs", h.rungs);
   cp.put("hs_status", h.status);
 }
 template <int Dim, class S>
@@ -68,6 +70,10 @@ void load_sample_result(const jampack::checkpoint& cp, sample_result<Dim, S>& r)
                         {"hs_first_half", &h.first_half}, {"hs_first_half_error", &h.first_half_error}, {"hs_swap_acceptance", &h.swap_acceptance}})
     *v = cp.get<double>(key);
   h.collisions = cp.get<long>("hs_collisions");
+  if (cp.has("hs_rungs")) {  // absent from checkpoints made before the compression ladder
+    h.swap_sweeps = cp.get<double>("hs_swap_sweeps");
+    h.rungs = cp.get<long>("hs_rungs");
+  }
   h.status = cp.raw("hs_status");
 }
 

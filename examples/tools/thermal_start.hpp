@@ -26,7 +26,9 @@ struct thermal_report {
   double beta_p_error = NAN;         ///< swap: its standard error
   double first_half = NAN;           ///< swap: the first half's mean (stationarity)
   double first_half_error = NAN;
-  double swap_acceptance = NAN;      ///< swap: of the hybrid's swap trials
+  double swap_acceptance = NAN;      ///< swap: of the hybrid's swap trials at phi_g
+  double swap_sweeps = 0;            ///< swap: MC sweeps of the whole preparation (rungs and phi_g)
+  long rungs = 0;                    ///< swap: rungs of the compression ladder below phi_g
   long collisions = 0;               ///< EDMD collisions of the whole preparation
   std::string status = "reached";    ///< reached | compression_<EDMD status> (the search is skipped)
   bool reached() const { return status == "reached"; }
@@ -37,7 +39,11 @@ struct thermal_report {
 inline void add_thermal_start_options(po::options_description& desc) {
   desc.add_options()
       ("phi-g", po::value<double>(), "swap: equilibrate PD hard spheres at this phi_g before the search")
-      ("hybrid-cycles", po::value<long>()->default_value(400), "swap: EDMD/swap-MC cycles at phi_g (1 time unit + 1 sweep each)")
+      ("hybrid-cycles", po::value<long>()->default_value(400), "swap: EDMD/swap-MC cycles at phi_g, measured in two halves")
+      ("md-time", po::value<double>()->default_value(0.1), "swap: EDMD time of a hybrid cycle")
+      ("cycle-sweeps", po::value<long>()->default_value(50), "swap: swap-MC sweeps of a hybrid cycle")
+      ("ladder-step", po::value<double>()->default_value(0.01), "swap: rungs this far apart in phi from 0.55 to phi_g (0: LS straight to phi_g)")
+      ("rung-cycles", po::value<long>()->default_value(1000), "swap: hybrid cycles at each rung below phi_g")
       ("p-swap", po::value<double>()->default_value(0.2), "swap: probability that an MC trial is a diameter swap")
       ("hs-phi", po::value<double>()->default_value(0.363), "thermal: packing fraction of the MC equilibration")
       ("until-pressure", po::value<double>()->default_value(1000), "thermal: LS compression until beta P / rho reaches this")
@@ -72,6 +78,11 @@ inline void check_thermal_start(const po::variables_map& vm) {
   if (!vm.count("phi-g")) jampack::detail::throw_invalid("--prepare swap needs --phi-g (phi_g = 0 is --prepare random)");
   require<double>(vm, "phi-g", [](double p) { return p > 0 && p < 0.7; }, "it must lie in (0, 0.7): above, hard spheres jam");
   require<long>(vm, "hybrid-cycles", [](long c) { return c >= 2; }, "the stationarity check needs >= 2");
+  require<double>(vm, "md-time", [](double t) { return t >= 0 && std::isfinite(t); }, "it must be finite and >= 0");
+  require<long>(vm, "cycle-sweeps", [](long s) { return s >= 0; }, "it must be >= 0");
+  if (vm["md-time"].as<double>() == 0) jampack::detail::throw_invalid("--md-time is 0; the hybrid measures the pressure by EDMD and needs > 0");
+  require<double>(vm, "ladder-step", [](double d) { return d >= 0 && d < 0.2; }, "it must lie in [0, 0.2)");
+  require<long>(vm, "rung-cycles", [](long c) { return c >= 0; }, "it must be >= 0");
   require<double>(vm, "p-swap", [](double p) { return p >= 0 && p <= 1; }, "it must lie in [0, 1]");
 }
 
@@ -101,10 +112,16 @@ jampack::configuration_record<double> thermal_start_record(const po::variables_m
   pd_swap_parameters p;
   p.growth_rate = rate;
   p.cycles = vm["hybrid-cycles"].as<long>();
+  p.ladder_step = vm["ladder-step"].as<double>();
+  p.rung_cycles = vm["rung-cycles"].as<long>();
+  p.hybrid.md_time = vm["md-time"].as<double>();
+  p.hybrid.mc_sweeps = vm["cycle-sweeps"].as<long>();
   p.hybrid.mc.p_swap = vm["p-swap"].as<double>();
   const auto r = prepare_pd_swap(sys, phi_g, p, seed);
   rep.phi = double(sys.packing_fraction());
-  rep.collisions = r.compression.collisions + r.equilibration.md.collisions;
+  rep.collisions = r.compression.collisions + r.ladder.md.collisions + r.equilibration.md.collisions;
+  rep.rungs = r.rungs;
+  rep.swap_sweeps = double(r.ladder.mc.trials + r.equilibration.mc.trials) / double(sys.size());
   if (r.compression.status != edmd_status::packing_fraction_reached) {
     rep.status = std::string("compression_") + to_string(r.compression.status);
     rep.beta_p_over_rho = r.compression.reduced_pressure;
@@ -143,6 +160,8 @@ inline void thermal_summary(const thermal_report& r, const std::string& prefix) 
     summary(prefix + "hs_beta_p_over_rho_first_half", r.first_half);
     summary(prefix + "hs_stationary", r.stationary() ? "yes" : "no");
     summary(prefix + "hs_swap_acceptance", r.swap_acceptance);
+    summary(prefix + "hs_swap_sweeps", r.swap_sweeps);
+    summary(prefix + "hs_rungs", r.rungs);
   }
   summary(prefix + "hs_collisions", r.collisions);
   summary(prefix + "hs_status", r.status);

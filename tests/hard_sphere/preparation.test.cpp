@@ -63,8 +63,12 @@ TEST_CASE("the PD swap preparation reaches phi_g exactly, keeps the diameters as
   auto sys = random_hard_spheres<3>(d0, 0.40, 8);
   pd_swap_parameters p;
   p.growth_rate = 1e-2;
+  p.ladder_step = 0;  // the plain route: LS straight to phi_g, then 1 time unit + 1 sweep per cycle
+  p.hybrid.md_time = 1;
+  p.hybrid.mc_sweeps = 1;
   p.cycles = 40;
   const auto r = prepare_pd_swap(sys, 0.45, p, 9);
+  CHECK(r.rungs == 0);
   CHECK(r.compression.status == edmd_status::packing_fraction_reached);
   CHECK(double(sys.packing_fraction()) == doctest::Approx(0.45).epsilon(1e-9));
   CHECK(r.equilibration.cycles == 40);
@@ -81,11 +85,46 @@ TEST_CASE("the PD swap preparation reaches phi_g exactly, keeps the diameters as
   CHECK(std::abs(r.pressure_first_half.mean - h.mean) < 4 * std::hypot(r.pressure_first_half.error, h.error) + 0.01 * z);
 }
 
+TEST_CASE("the PD swap ladder climbs to phi_g in rungs of swap-assisted compression and samples the BMCSL pressure there") {
+  const auto d0 = paper_polydisperse<double>(300, 7).diameters();
+  auto sys = random_hard_spheres<3>(d0, 0.38, 8);
+  pd_swap_parameters p;
+  p.growth_rate = 1e-2;
+  p.ladder_from = 0.40;
+  p.ladder_step = 0.02;  // rungs at 0.40, 0.42, 0.44, then phi_g = 0.45
+  p.rung_cycles = 6;
+  p.cycles = 200;
+  p.hybrid.mc_sweeps = 10;  // (the default is 50)
+  const auto r = prepare_pd_swap(sys, 0.45, p, 9);
+  CHECK(r.compression.status == edmd_status::packing_fraction_reached);
+  CHECK(r.rungs == 3);
+  CHECK(r.ladder.cycles == 18);
+  CHECK(r.ladder.mc.trials == 18 * 10 * 300);
+  CHECK(r.ladder.mc.swap_accepted > 0);
+  CHECK(r.equilibration.cycles == 200);
+  CHECK(double(sys.packing_fraction()) == doctest::Approx(0.45).epsilon(1e-9));
+  auto a = d0, b = sys.diameters();
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  for (std::size_t i = 0; i < a.size(); ++i) REQUIRE(b[i] == doctest::Approx(a[i]).epsilon(1e-12));
+  CHECK(sys.min_gap_ratio() >= 1 - 1e-12);
+  const double z = bmcsl_reduced_pressure(sys.diameters(), 0.45);
+  const auto& h = r.pressure_second_half;
+  CHECK(std::abs(h.mean - z) < 4 * h.error + 0.01 * z);
+  pd_swap_parameters bad = p;
+  bad.ladder_step = -0.01;
+  CHECK_THROWS_AS(prepare_pd_swap(sys, 0.46, bad, 1), invalid_input);
+  bad.ladder_step = 0.01;
+  bad.rung_cycles = -1;
+  CHECK_THROWS_AS(prepare_pd_swap(sys, 0.46, bad, 1), invalid_input);
+}
+
 TEST_CASE("the PD swap preparation reports an LS compression that jams below phi_g instead of running on") {
   auto sys = random_hard_spheres<3>(paper_polydisperse<double>(500, 10).diameters(), 0.50, 11);
   pd_swap_parameters p;
   p.growth_rate = 0.1;       // far too fast: the packing jams long before phi_g = 0.74
   p.stall_pressure = 200;
+  p.ladder_step = 0;         // LS straight up, no rungs: the stall itself is under test
   const auto r = prepare_pd_swap(sys, 0.74, p, 12);
   CHECK(r.compression.status == edmd_status::pressure_reached);
   CHECK(r.compression.packing_fraction < 0.74);

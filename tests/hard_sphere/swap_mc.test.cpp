@@ -81,3 +81,35 @@ TEST_CASE("bad swap-MC input names the value") {
   p.max_displacement = 0;
   CHECK_THROWS_AS(swap_mc<2>(sys, p), invalid_input);
 }
+
+TEST_CASE("the swap-MC neighbour list changes no trial's outcome: the chain equals the cell-only one draw for draw") {
+  const auto d = paper_polydisperse<double>(300, 3).diameters();
+  for (double phi : {0.45, 0.58}) {
+    CAPTURE(phi);
+    const auto start = random_hard_spheres<3>(d, phi, 6);
+    auto a = start, b = start;
+    swap_mc_parameters p;
+    p.seed = 11;
+    p.max_displacement = 0.15;  // large steps: many trials leave skin/2 and take the cell route
+    swap_mc<3> with_list(a, p);
+    p.skin = 0;
+    swap_mc<3> cells_only(b, p);
+    REQUIRE(with_list.uses_list());
+    REQUIRE(!cells_only.uses_list());
+    const auto ra = with_list.run(300), rb = cells_only.run(300);
+    // displacements past skin/2 took the cell route and rebuilt the list, or (sooner than two
+    // sweeps after a build) left the rest of the run to the cells
+    CHECK(with_list.list_builds() + (with_list.uses_list() ? 0 : 1) > 1);
+    MESSAGE("phi " << phi << ": " << with_list.list_builds() << " builds, list in use at the end: " << with_list.uses_list());
+    CHECK(ra.displacement_accepted == rb.displacement_accepted);
+    CHECK(ra.swap_accepted == rb.swap_accepted);
+    CHECK(ra.swap_accepted > 0);
+    CHECK(a.positions() == b.positions());
+    CHECK(a.diameters() == b.diameters());
+    CHECK(a.min_gap_ratio() >= 1 - 1e-12);
+  }
+  swap_mc_parameters bad;
+  bad.skin = -0.1;
+  auto sys = random_hard_spheres<3>(d, 0.3, 1);
+  CHECK_THROWS_AS(swap_mc<3>(sys, bad), invalid_input);
+}

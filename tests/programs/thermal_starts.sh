@@ -1,6 +1,6 @@
 # jampack-jam from thermal hard-sphere starts as a user runs it: --prepare thermal (Methods i:
 # MC at 0.363, LS to a reduced pressure) and --prepare swap (Methods ii: LS to phi_g, the
-# EDMD/swap-MC hybrid there), each handed to the T = 0 search; the same seed makes the same
+# EDMD/swap-MC hybrid there; above 0.55 up a ladder of hybrid rungs), each handed to the T = 0 search; the same seed makes the same
 # packing twice (a resumed sample relies on it); and the refusals of options that cannot work.
 . "$(dirname "$0")/lib.sh"
 JAM=$BIN/jampack-jam
@@ -24,6 +24,13 @@ check "swap trials were accepted" "$(value_of sample_0_hs_swap_acceptance s.txt)
 check "phi_g = 0.50 fluid pressure (BMCSL ~ 11.7 for this PD)" "$(value_of sample_0_hs_beta_p_over_rho s.txt)" "v > 10.5 && v < 13"
 check "phi_J above phi_g" "$(value_of sample_0_phi_J s.txt)" "v > 0.6 && v < 0.70"
 check "swap compresses to phi_g at the slow default rate" "$(value_of hs_growth_rate s.txt)" "v == 1e-3"
+"$JAM" --sizes pd --N 250 --seed 4 --prepare swap --phi-g 0.57 --rung-cycles 5 --hybrid-cycles 10 "${quick[@]}" > l.txt 2> l.err
+check "ladder start exit" $? "v == 0"
+check "two rungs (0.55, 0.56) below phi_g = 0.57" "$(value_of sample_0_hs_rungs l.txt)" "v == 2"
+check "swap sweeps: (2 rungs x 5 + 10) cycles x 50" "$(value_of sample_0_hs_swap_sweeps l.txt)" "v == 1000"
+check "the ladder ends at phi_g exactly" "$(value_of sample_0_hs_phi l.txt)" "v > 0.57 - 1e-9 && v < 0.57 + 1e-9"
+expect_fail "--ladder-step is -0.01" out.data "$JAM" --prepare swap --phi-g 0.6 --ladder-step -0.01 --output out.data
+expect_fail "--md-time is 0" out.data "$JAM" --prepare swap --phi-g 0.6 --md-time 0 --output out.data
 expect_fail "--prepare swap needs --phi-g" out.data "$JAM" --prepare swap --output out.data
 expect_fail "--phi-g is 0.75" out.data "$JAM" --prepare swap --phi-g 0.75 --output out.data
 expect_fail "--phi-g is for --prepare swap" out.data "$JAM" --phi-g 0.6 --output out.data

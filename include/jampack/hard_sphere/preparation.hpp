@@ -7,7 +7,8 @@
 /// - compress_hard_spheres: LS growth until a packing fraction or a reduced pressure.
 /// - prepare_bd_thermal (Methods (i), after Chaudhuri, Berthier, Sastry 2010): MC at
 ///   phi = 0.363, then LS compression until beta P / rho = 1000.
-/// - prepare_pd_swap (Methods (ii)): LS compression to phi_g, then the EDMD/swap-MC hybrid.
+/// - prepare_pd_swap (Methods (ii)): swap-assisted compression to phi_g (LS steps with
+///   EDMD/swap-MC hybrid rungs between), then the hybrid at phi_g.
 /// - jam_from_hard_spheres: the hand-over to T = 0, the record of a hard-sphere state relaxed
 ///   with the harmonic potential and fed to the jamming search (protocol/jamming_search.hpp).
 
@@ -217,53 +218,98 @@ compression_result prepare_bd_thermal(hard_sphere_system<Dim, S>& sys, const bd_
 }
 
 struct pd_swap_parameters {
-  double growth_rate = 1e-3;      ///< LS rate up to phi_g
-  double stall_pressure = 1000;   ///< the LS compression fails if beta P / rho reaches this first
-  long cycles = 200;              ///< hybrid cycles at phi_g
-  long max_collisions = 2000000000;
+  double growth_rate = 1e-3;      ///< LS rate between rungs (and up to ladder_from)
+  double stall_pressure = 1000;   ///< a compression fails if beta P / rho reaches this first
+  double ladder_from = 0.55;      ///< LS straight up to min(phi_g, this): the fluid needs no help
+  double ladder_step = 0.01;      ///< rungs from ladder_from to phi_g this far apart (0: no rungs)
+  long rung_cycles = 1000;        ///< hybrid cycles at each rung below phi_g
+  long cycles = 400;              ///< hybrid cycles at phi_g, measured in two halves
+  long max_collisions = 2000000000;  ///< budget of each compression
   hybrid_parameters hybrid;       ///< its two seeds are replaced by ones drawn from the call's seed
+  /// Per cycle 0.1 time units of EDMD and 50 swap sweeps: near phi = 0.62 the two cost about
+  /// the same (~6 M swap trials and ~0.6 M collisions per CPU second), where the hybrid's own
+  /// default of 1 time unit and 1 sweep spends ~99% of its time in EDMD (docs/hard_spheres.md).
+  pd_swap_parameters() {
+    hybrid.md_time = 0.1;
+    hybrid.mc_sweeps = 50;
+  }
 };
 
 struct pd_swap_result {
-  compression_result compression;
-  hybrid_result equilibration;
+  compression_result compression;  ///< the last compression's status; collisions and wall summed
+  hybrid_result ladder;            ///< the rungs' hybrid cycles, summed
+  long rungs = 0;                  ///< rungs run below phi_g
+  hybrid_result equilibration;     ///< at phi_g
   block_estimate pressure_first_half, pressure_second_half;  ///< stationarity check
 };
 
-/// Methods (ii): LS compression to phi_g (skipped if the system is already there), then
-/// `cycles` hybrid cycles at phi_g. Stationary when the two halves' pressures agree. The
-/// compression has failed (reached() false, no hybrid run) when it stops on anything but phi_g:
-/// a pressure of stall_pressure first means LS jammed the system below phi_g.
+namespace detail {
+inline void add_hybrid(hybrid_result& to, const hybrid_result& r) {
+  to.cycles += r.cycles;
+  to.md.collisions += r.md.collisions;
+  to.md.time += r.md.time;
+  to.md.wall_seconds += r.md.wall_seconds;
+  to.md.virial += r.md.virial;
+  to.md.kinetic_integral += r.md.kinetic_integral;
+  to.md.n = r.md.n;
+  to.mc.add(r.mc);
+  to.md_status = r.md_status;
+}
+}  // namespace detail
+
+/// Methods (ii), as a swap-assisted compression: LS to min(phi_g, ladder_from), then rungs
+/// ladder_step apart up to phi_g, each rung_cycles hybrid cycles followed by LS to the next;
+/// then `cycles` hybrid cycles at phi_g. The swaps at every rung let the diameters rearrange
+/// while the density rises, which LS alone cannot: at N = 1000 the rungs end within a few per
+/// cent of BMCSL at phi_g = 0.62 where LS at 1e-3 plus the hybrid at phi_g stayed 19% above.
+/// Stationary when the two halves' pressures at phi_g agree. A compression that stops on
+/// anything but its phi (stall_pressure first: LS jammed below phi_g) ends the call there,
+/// with out.compression saying so. ladder_step = 0 is the plain route (LS straight to phi_g).
 template <int Dim, class S>
 pd_swap_result prepare_pd_swap(hard_sphere_system<Dim, S>& sys, double phi_g, const pd_swap_parameters& p, std::uint64_t seed) {
   if (!(phi_g > 0 && phi_g < 1)) detail::throw_invalid("phi_g is ", phi_g, "; it must lie in (0, 1)");
   if (p.cycles < 2) detail::throw_invalid("hybrid cycles are ", p.cycles, "; the stationarity check needs >= 2");
+  if (!(p.ladder_step >= 0 && p.ladder_step < 0.2)) detail::throw_invalid("ladder step is ", p.ladder_step, "; it must lie in [0, 0.2)");
+  if (p.rung_cycles < 0) detail::throw_invalid("rung cycles are ", p.rung_cycles, "; they must be >= 0");
   pd_swap_result out;
-  if (phi_g > double(sys.packing_fraction()) * (1 + 1e-12)) {
+  out.compression.status = edmd_status::packing_fraction_reached;
+  out.compression.packing_fraction = double(sys.packing_fraction());
+  auto compress_to = [&](double phi, std::uint64_t s) {
+    if (!(phi > double(sys.packing_fraction()) * (1 + 1e-12))) return true;
     compression_goal g;
-    g.packing_fraction = phi_g;
+    g.packing_fraction = phi;
     g.reduced_pressure = p.stall_pressure;
     g.growth_rate = p.growth_rate;
     g.max_collisions = p.max_collisions;
-    out.compression = compress_hard_spheres(sys, g, seed);
-    if (out.compression.status != edmd_status::packing_fraction_reached) return out;
-  } else {
-    out.compression.status = edmd_status::packing_fraction_reached;
-    out.compression.packing_fraction = double(sys.packing_fraction());
-  }
+    const auto c = compress_hard_spheres(sys, g, s);
+    out.compression.status = c.status;
+    out.compression.packing_fraction = c.packing_fraction;
+    out.compression.reduced_pressure = c.reduced_pressure;
+    out.compression.collisions += c.collisions;
+    out.compression.wall_seconds += c.wall_seconds;
+    return c.status == edmd_status::packing_fraction_reached;
+  };
+  const double first = p.ladder_step > 0 ? std::min(phi_g, p.ladder_from) : phi_g;
+  if (!compress_to(first, seed)) return out;
   hybrid_parameters hp = p.hybrid;
   hp.md.seed = seed + 0x51ed;
   hp.mc.seed = seed + 0x5a4b;
   hybrid<Dim, S> h(sys, hp);
+  for (long k = 1; p.ladder_step > 0 && double(sys.packing_fraction()) < phi_g * (1 - 1e-12); ++k) {
+    h.mc().load();
+    h.mc().adapt(50);
+    detail::add_hybrid(out.ladder, h.run(p.rung_cycles));
+    ++out.rungs;
+    if (!compress_to(std::min(phi_g, first + double(k) * p.ladder_step), seed + std::uint64_t(k))) return out;
+  }
+  h.mc().load();
   h.mc().adapt(50);
   std::vector<double> z1, z2;
   const long half = std::max(1L, p.cycles / 2), block = std::max(1L, half / 10);
   for (long c = 0; c < 2 * half; c += block) {
     const auto r = h.run(block);
     (c < half ? z1 : z2).push_back(r.md.reduced_pressure());
-    out.equilibration.cycles += r.cycles;
-    out.equilibration.md.collisions += r.md.collisions;
-    out.equilibration.mc.add(r.mc);
+    detail::add_hybrid(out.equilibration, r);
   }
   out.pressure_first_half = block_average(z1);
   out.pressure_second_half = block_average(z2);

@@ -7,6 +7,16 @@
 /// are symmetric and a trial is accepted iff it creates no overlap, so detailed balance holds
 /// with the uniform distribution over allowed (positions, diameter assignment) pairs. delta is
 /// adapted only by `adapt` (equilibration); `run` keeps it fixed.
+///
+/// Overlap checks go through a neighbour list: particle i lists every j closer than
+/// D_max + skin at the last build, which holds any j that can touch i wherever i sits within
+/// skin/2 of where it was at the build, whatever diameters a swap gives them (D_ij <= D_max).
+/// A displacement beyond skin/2 is checked on the cells and, if accepted, rebuilds the list;
+/// where that comes sooner than two sweeps after the last build (a fluid whose particles
+/// diffuse past the skin), the list costs more than it saves and the cells alone serve until
+/// the next load().
+/// Which route checks a trial never changes its outcome, so the chain is the one without the
+/// list, draw for draw (tests/hard_sphere/swap_mc.test.cpp).
 
 #include <algorithm>
 #include <array>
@@ -25,6 +35,7 @@ struct swap_mc_parameters {
   double p_swap = 0.2;            ///< probability that a trial is a swap (0: plain local MC)
   double max_displacement = 0.1;  ///< delta, half-width of the displacement cube
   std::uint64_t seed = 1;
+  double skin = 0.3;              ///< neighbour-list skin, in units of D_max (0: cells only)
 };
 
 struct swap_mc_statistics {
@@ -58,6 +69,7 @@ class swap_mc {
   swap_mc(system_type& sys, const swap_mc_parameters& p = {}) : m_sys(sys), m_p(p), m_rng(p.seed), m_delta(S(p.max_displacement)) {
     if (!(p.p_swap >= 0 && p.p_swap <= 1)) detail::throw_invalid("p_swap is ", p.p_swap, "; it must lie in [0, 1]");
     if (!(p.max_displacement > 0)) detail::throw_invalid("MC displacement is ", p.max_displacement, "; it must be > 0");
+    if (!(p.skin >= 0 && p.skin <= 2)) detail::throw_invalid("neighbour-list skin is ", p.skin, " D_max; it must lie in [0, 2]");
     load();
   }
 
@@ -79,7 +91,67 @@ class swap_mc {
       m_cell_of[static_cast<std::size_t>(i)] = c;
       m_cells[static_cast<std::size_t>(c)].push_back(i);
     }
+    m_skin = S(m_p.skin) * dmax;
+    // a list pays only where it holds fewer particles than the cells scanned; it needs every
+    // axis at least 2 (D_max + skin) wide, so that no neighbour is listed twice
+    bool wide = m_skin > 0;
+    for (int k = 0; k < Dim; ++k) wide = wide && l[k] >= 2 * (dmax + m_skin);
+    m_use_list = wide;
+    if (m_use_list) build_list();
   }
+  /// Rebuilds the neighbour list around the present positions (load does it; so does a
+  /// displacement past skin/2).
+  void build_list() {
+    const S rc = m_sys.max_diameter() + m_skin, rc2 = rc * rc;
+    const auto n = static_cast<std::size_t>(m_sys.size());
+    const auto& x = m_sys.positions();
+    const auto& l = m_sys.box().lengths();
+    std::array<int, Dim> nc;  // a grid of its own, cells at least rc wide
+    int total = 1;
+    for (int k = 0; k < Dim; ++k) {
+      nc[k] = std::max(1, static_cast<int>(std::floor(l[k] / rc)));
+      total *= nc[k];
+    }
+    auto cell_of = [&](index_type i, std::array<int, Dim>& c) {
+      int flat = 0;
+      for (int k = Dim - 1; k >= 0; --k) {
+        c[k] = std::min(nc[k] - 1, std::max(0, static_cast<int>(x(k, i) / l[k] * S(nc[k]))));
+        flat = flat * nc[k] + c[k];
+      }
+      return flat;
+    };
+    std::vector<std::vector<index_type>> cells(static_cast<std::size_t>(total));
+    std::array<int, Dim> c;
+    for (std::size_t i = 0; i < n; ++i) cells[static_cast<std::size_t>(cell_of(static_cast<index_type>(i), c))].push_back(static_cast<index_type>(i));
+    m_ref = x;
+    m_start.assign(n + 1, 0);
+    m_nbr.clear();
+    const int span = Dim == 3 ? 27 : 9;
+    for (std::size_t i = 0; i < n; ++i) {
+      m_start[i] = m_nbr.size();
+      const auto ii = static_cast<index_type>(i);
+      cell_of(ii, c);
+      for (int o = 0; o < span; ++o) {  // the 3^Dim block, each cell once where an axis has < 3
+        std::array<int, Dim> off;
+        int rem = o, flat = 0;
+        bool repeat = false;
+        for (int k = 0; k < Dim; ++k) {
+          off[k] = rem % 3 - 1;
+          rem /= 3;
+          if (nc[k] < 3 && off[k] != 0 && (nc[k] == 1 || off[k] == 1)) repeat = true;
+        }
+        if (repeat) continue;
+        for (int k = Dim - 1; k >= 0; --k) flat = flat * nc[k] + (c[k] + off[k] + nc[k]) % nc[k];
+        for (index_type j : cells[static_cast<std::size_t>(flat)])
+          if (j != ii && min_image_r2(x.col(ii), j) < rc2) m_nbr.push_back(j);
+      }
+    }
+    m_start[n] = m_nbr.size();
+    ++m_builds;
+    m_built_at = m_trials;
+  }
+  long list_builds() const noexcept { return m_builds; }
+  bool uses_list() const noexcept { return m_use_list; }
 
   S max_displacement() const noexcept { return m_delta; }
   const swap_mc_statistics& statistics() const noexcept { return m_stats; }
@@ -88,6 +160,7 @@ class swap_mc {
   /// One trial; true if accepted.
   bool trial() noexcept {
     ++m_stats.trials;
+    ++m_trials;
     const auto n = static_cast<std::uint64_t>(m_sys.size());
     if (m_p.p_swap > 0 && m_rng.uniform() < m_p.p_swap) {
       ++m_stats.swap_trials;
@@ -96,7 +169,7 @@ class swap_mc {
       if (j >= i) ++j;  // j uniform over the others
       const S di = m_sys.diameter(i), dj = m_sys.diameter(j);
       // D_ij is symmetric, so the pair (i, j) itself cannot start to overlap
-      if (di != dj && (overlaps(i, m_sys.positions().col(i), dj, j) || overlaps(j, m_sys.positions().col(j), di, i))) return false;
+      if (di != dj && (any_overlap(i, m_sys.positions().col(i), dj, j) || any_overlap(j, m_sys.positions().col(j), di, i))) return false;
       m_sys.swap(i, j);
       ++m_stats.swap_accepted;
       return true;
@@ -110,10 +183,23 @@ class swap_mc {
       if (y[k] >= l) y[k] -= l;
       else if (y[k] < 0) y[k] += l;
     }
-    if (overlaps(i, y, m_sys.diameter(i), i)) return false;
+    bool far = false;
+    if (m_use_list) {
+      S r2 = 0;
+      for (int k = 0; k < Dim; ++k) {
+        const S dk = wrapped(y[k] - m_ref(k, i), k);
+        r2 += dk * dk;
+      }
+      far = 4 * r2 > m_skin * m_skin;
+    }
+    if ((far || !m_use_list) ? overlaps(i, y, m_sys.diameter(i), i) : list_overlaps(i, y, m_sys.diameter(i), i)) return false;
     m_sys.positions().col(i) = y;
     move_to_cell(i);
     ++m_stats.displacement_accepted;
+    if (far) {
+      if (m_trials - m_built_at < 2 * long(m_sys.size())) m_use_list = false;
+      else build_list();
+    }
     return true;
   }
   void sweep() noexcept {
@@ -165,8 +251,23 @@ class swap_mc {
     m_cells[static_cast<std::size_t>(c)].push_back(i);
     old = c;
   }
-  /// Would particle i at y with diameter d overlap any particle other than i and `skip`?
-  bool overlaps(index_type i, const vector_type& y, S d, index_type skip) const noexcept {
+  S wrapped(S dk, int k) const noexcept {  // minimum image of one coordinate difference
+    const S l = m_sys.box().lengths()[k];
+    if (dk > S(0.5) * l) return dk - l;
+    if (dk < -S(0.5) * l) return dk + l;
+    return dk;
+  }
+  S min_image_r2(const vector_type& y, index_type j) const noexcept {
+    S r2 = 0;
+    for (int k = 0; k < Dim; ++k) {
+      const S dk = wrapped(y[k] - m_sys.positions()(k, j), k);
+      r2 += dk * dk;
+    }
+    return r2;
+  }
+  /// f(j) for every j in the cells around y (stops early when f returns true); true if it did.
+  template <class F>
+  bool for_each_near(const vector_type& y, F&& f) const noexcept {
     std::array<std::array<int, 3>, Dim> opts;
     std::array<int, Dim> count;
     int c = cell_index(y);
@@ -181,33 +282,44 @@ class swap_mc {
         count[k] = m_nc[k];
       }
     }
-    const auto& l = m_sys.box().lengths();
-    const auto& x = m_sys.positions();
-    auto check_cell = [&](int cell) {
-      for (index_type j : m_cells[static_cast<std::size_t>(cell)]) {
-        if (j == i || j == skip) continue;
-        const S dij = S(0.5) * (d + m_sys.diameter(j));
-        S r2 = 0;
-        for (int k = 0; k < Dim; ++k) {
-          S dk = y[k] - x(k, j);
-          dk -= l[k] * std::round(dk / l[k]);
-          r2 += dk * dk;
-        }
-        if (r2 < dij * dij) return true;
-      }
+    auto visit = [&](int cell) {
+      for (index_type j : m_cells[static_cast<std::size_t>(cell)])
+        if (f(j)) return true;
       return false;
     };
     if constexpr (Dim == 3) {
       for (int a = 0; a < count[2]; ++a)
         for (int b = 0; b < count[1]; ++b)
           for (int e = 0; e < count[0]; ++e)
-            if (check_cell((opts[2][a] * m_nc[1] + opts[1][b]) * m_nc[0] + opts[0][e])) return true;
+            if (visit((opts[2][a] * m_nc[1] + opts[1][b]) * m_nc[0] + opts[0][e])) return true;
     } else {
       for (int b = 0; b < count[1]; ++b)
         for (int e = 0; e < count[0]; ++e)
-          if (check_cell(opts[1][b] * m_nc[0] + opts[0][e])) return true;
+          if (visit(opts[1][b] * m_nc[0] + opts[0][e])) return true;
     }
     return false;
+  }
+  /// Would particle i at y with diameter d overlap any particle other than i and `skip`? (cells)
+  bool overlaps(index_type i, const vector_type& y, S d, index_type skip) const noexcept {
+    return for_each_near(y, [&](index_type j) {
+      if (j == i || j == skip) return false;
+      const S dij = S(0.5) * (d + m_sys.diameter(j));
+      return min_image_r2(y, j) < dij * dij;
+    });
+  }
+  /// The same question on i's neighbour list (y within skin/2 of i's reference position).
+  bool list_overlaps(index_type i, const vector_type& y, S d, index_type skip) const noexcept {
+    const auto ii = static_cast<std::size_t>(i);
+    for (std::size_t q = m_start[ii]; q < m_start[ii + 1]; ++q) {
+      const index_type j = m_nbr[q];
+      if (j == skip) continue;
+      const S dij = S(0.5) * (d + m_sys.diameter(j));
+      if (min_image_r2(y, j) < dij * dij) return true;
+    }
+    return false;
+  }
+  bool any_overlap(index_type i, const vector_type& y, S d, index_type skip) const noexcept {
+    return m_use_list ? list_overlaps(i, y, d, skip) : overlaps(i, y, d, skip);
   }
 
   system_type& m_sys;
@@ -219,6 +331,14 @@ class swap_mc {
   std::array<S, Dim> m_w{};
   std::vector<std::vector<index_type>> m_cells;
   std::vector<int> m_cell_of;
+  bool m_use_list = false;
+  S m_skin = 0;
+  positions_t<Dim, S> m_ref;          // positions at the last list build
+  std::vector<std::size_t> m_start;   // CSR: neighbours of i are m_nbr[m_start[i], m_start[i + 1])
+  std::vector<index_type> m_nbr;
+  long m_builds = 0;
+  long m_trials = 0;    // trials ever (statistics() can be reset)
+  long m_built_at = 0;  // m_trials at the last build
 };
 
 }  // namespace jampack
