@@ -40,11 +40,11 @@ while [ $# -gt 0 ]; do
 done
 case $scale in
   smoke) n=64; samples=2; pressures="1e-3 1e-2 1e-1"; phis_cv="0.66 0.70"; gmax=0.3; dg_cp=1e-3; cycles=5; gmax_cv=0.05
-         jam_n=250; jam_samples=1; swap_n=250; swap_samples=1; phis_g="0.50" ;;
+         jam_n=250; jam_samples=1; swap_n=250; swap_samples=1; phis_g="0.50"; fig2_phis_g="" ;;
   quick) n=500; samples=8; pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3
-         jam_n=500; jam_samples=8; swap_n=500; swap_samples=4; phis_g="0.55 0.60 0.62 0.63 0.64" ;;
+         jam_n=500; jam_samples=8; swap_n=500; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g="" ;;
   paper) n=2000; samples=20; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=2; dg_cp=1e-4; cycles=2000; gmax_cv=0.3
-         jam_n=2000; jam_samples=8; swap_n=1000; swap_samples=4; phis_g="0.55 0.60 0.62 0.63 0.64" ;;
+         jam_n=2000; jam_samples=8; swap_n=1000; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g="0.57 0.65" ;;
   *) echo "reproduce.sh: --scale is '$scale'; it must be smoke, quick or paper" >&2; exit 2 ;;
 esac
 case $jobs in '' | *[!0-9]* | 0) echo "reproduce.sh: --jobs is '$jobs'; it must be an integer >= 1" >&2; exit 2 ;; esac
@@ -106,6 +106,8 @@ phi_j() {
   done
   PREPARE=thermal N=$jam_n SAMPLES=$jam_samples JOBS=$jobs BIN=$bin scripts/reproduce/jam_scan.sh "$dir" 3e-2  # Methods (i)
   PREPARE=swap N=$swap_n SAMPLES=$swap_samples JOBS=$jobs BIN=$bin scripts/reproduce/jam_scan.sh "$dir" "$phis_g"  # Methods (ii)
+  # the two PD packings of Fig. 2c-d (phi_j 0.660 and 0.689) at the paper's N
+  [ -z "$fig2_phis_g" ] || PREPARE=swap N=2000 SAMPLES=$swap_samples JOBS=$jobs BIN=$bin scripts/reproduce/jam_scan.sh "$dir" "$fig2_phis_g"
   $py scripts/analyze_jam_scan.py "$dir" "$dir/phi_j.csv" "$dir/phi_j.png" | tee "$dir/phi_j.md"
 }
 
