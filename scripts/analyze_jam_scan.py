@@ -82,7 +82,8 @@ def main():
         per_seed = ", ".join(f"{seed}: {float(s['phi_J_mean']):.4f}" for seed, s in runs if s.get("status") == "converged")
         bm = f"{bmcsl_pd(float(value)):.2f}" if prepare == "swap" and sizes == "pd" else "-"
         stationary = "/".join(s.get("sample_0_hs_stationary", "-") for _, s in runs)
-        print(f"| {prepare} | {sizes} | {n} | {value} | {len(runs)} ({len(ok)}) | {m:.4f} +- {e:.4f} | {per_seed} | "
+        mean = f"{m:.4f} (one sample)" if math.isnan(e) else f"{m:.4f} +- {e:.4f}"
+        print(f"| {prepare} | {sizes} | {n} | {value} | {len(runs)} ({len(ok)}) | {mean} | {per_seed} | "
               f"{hs_phi:.4f} | {hs_z:.2f} | {bm} | {stationary} | {wall:.0f} | {'; '.join(bad) or '-'} |")
         if value != "-":
             points.append((prepare, float(value), m, e, phis, f"{sizes.upper()}, N = {n}, {len(ok)} samples"))
