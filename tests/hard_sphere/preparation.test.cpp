@@ -58,6 +58,20 @@ TEST_CASE("the soft hand-over: the jamming search from a hard-sphere state finds
   CHECK(res.phi_j < 0.7);
 }
 
+/// What a PD swap preparation must leave: the diameters as a set (swaps permute them among the
+/// particles; LS keeps their unit), no overlap, and at phi_g the equilibrium pressure in the
+/// second half: BMCSL within 4 sigma plus its 1% bias at N = 300.
+static void check_swap_state(const hard_sphere_system<3>& sys, const std::vector<double>& d0, const pd_swap_result& r, double phi_g) {
+  auto a = d0, b = sys.diameters();
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  for (std::size_t i = 0; i < a.size(); ++i) REQUIRE(b[i] == doctest::Approx(a[i]).epsilon(1e-12));
+  CHECK(sys.min_gap_ratio() >= 1 - 1e-12);
+  const double z = bmcsl_reduced_pressure(sys.diameters(), phi_g);
+  const auto& h = r.pressure_second_half;
+  CHECK(std::abs(h.mean - z) < 4 * h.error + 0.01 * z);
+}
+
 TEST_CASE("the PD swap preparation reaches phi_g exactly, keeps the diameters as a set, and samples the BMCSL pressure") {
   const auto d0 = paper_polydisperse<double>(300, 7).diameters();
   auto sys = random_hard_spheres<3>(d0, 0.40, 8);
@@ -73,16 +87,9 @@ TEST_CASE("the PD swap preparation reaches phi_g exactly, keeps the diameters as
   CHECK(double(sys.packing_fraction()) == doctest::Approx(0.45).epsilon(1e-9));
   CHECK(r.equilibration.cycles == 40);
   CHECK(r.equilibration.mc.swap_accepted > 0);
-  auto a = d0, b = sys.diameters();  // swaps permute the diameters among the particles; LS keeps their unit
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  for (std::size_t i = 0; i < a.size(); ++i) REQUIRE(b[i] == doctest::Approx(a[i]).epsilon(1e-12));
-  CHECK(sys.min_gap_ratio() >= 1 - 1e-12);
-  // the second half's pressure is the equilibrium one: BMCSL within 4 sigma plus its 1% bias at N = 300
-  const double z = bmcsl_reduced_pressure(sys.diameters(), 0.45);
-  const auto& h = r.pressure_second_half;
-  CHECK(std::abs(h.mean - z) < 4 * h.error + 0.01 * z);
-  CHECK(std::abs(r.pressure_first_half.mean - h.mean) < 4 * std::hypot(r.pressure_first_half.error, h.error) + 0.01 * z);
+  check_swap_state(sys, d0, r, 0.45);
+  CHECK(std::abs(r.pressure_first_half.mean - r.pressure_second_half.mean) <
+        4 * std::hypot(r.pressure_first_half.error, r.pressure_second_half.error) + 0.01 * bmcsl_reduced_pressure(d0, 0.45));
 }
 
 TEST_CASE("the PD swap ladder climbs to phi_g in rungs of swap-assisted compression and samples the BMCSL pressure there") {
@@ -103,14 +110,7 @@ TEST_CASE("the PD swap ladder climbs to phi_g in rungs of swap-assisted compress
   CHECK(r.ladder.mc.swap_accepted > 0);
   CHECK(r.equilibration.cycles == 200);
   CHECK(double(sys.packing_fraction()) == doctest::Approx(0.45).epsilon(1e-9));
-  auto a = d0, b = sys.diameters();
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  for (std::size_t i = 0; i < a.size(); ++i) REQUIRE(b[i] == doctest::Approx(a[i]).epsilon(1e-12));
-  CHECK(sys.min_gap_ratio() >= 1 - 1e-12);
-  const double z = bmcsl_reduced_pressure(sys.diameters(), 0.45);
-  const auto& h = r.pressure_second_half;
-  CHECK(std::abs(h.mean - z) < 4 * h.error + 0.01 * z);
+  check_swap_state(sys, d0, r, 0.45);
   pd_swap_parameters bad = p;
   bad.ladder_step = -0.01;
   CHECK_THROWS_AS(prepare_pd_swap(sys, 0.46, bad, 1), invalid_input);
