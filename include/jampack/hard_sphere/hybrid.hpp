@@ -24,6 +24,21 @@ struct hybrid_result {
   swap_mc_statistics mc;
   edmd_status md_status = edmd_status::time_reached;  ///< the last segment's (overlap stops)
   long cycles = 0;
+  /// Sums a later run's counts into this one (md_status becomes the later one's).
+  void add(const hybrid_result& r) noexcept {
+    cycles += r.cycles;
+    md.collisions += r.md.collisions;
+    md.cell_crossings += r.md.cell_crossings;
+    md.stale_events += r.md.stale_events;
+    md.thermostat_kicks += r.md.thermostat_kicks;
+    md.time += r.md.time;
+    md.virial += r.md.virial;
+    md.kinetic_integral += r.md.kinetic_integral;
+    md.wall_seconds += r.md.wall_seconds;
+    md.n = r.md.n;
+    mc.add(r.mc);
+    md_status = r.md_status;
+  }
 };
 
 /// Owns one EDMD and one swap-MC driver over the same system and alternates them.

@@ -243,20 +243,6 @@ struct pd_swap_result {
   block_estimate pressure_first_half, pressure_second_half;  ///< stationarity check
 };
 
-namespace detail {
-inline void add_hybrid(hybrid_result& to, const hybrid_result& r) {
-  to.cycles += r.cycles;
-  to.md.collisions += r.md.collisions;
-  to.md.time += r.md.time;
-  to.md.wall_seconds += r.md.wall_seconds;
-  to.md.virial += r.md.virial;
-  to.md.kinetic_integral += r.md.kinetic_integral;
-  to.md.n = r.md.n;
-  to.mc.add(r.mc);
-  to.md_status = r.md_status;
-}
-}  // namespace detail
-
 /// Methods (ii), as a swap-assisted compression: LS to min(phi_g, ladder_from), then rungs
 /// ladder_step apart up to phi_g, each rung_cycles hybrid cycles followed by LS to the next;
 /// then `cycles` hybrid cycles at phi_g. The swaps at every rung let the diameters rearrange
@@ -298,7 +284,7 @@ pd_swap_result prepare_pd_swap(hard_sphere_system<Dim, S>& sys, double phi_g, co
   for (long k = 1; p.ladder_step > 0 && double(sys.packing_fraction()) < phi_g * (1 - 1e-12); ++k) {
     h.mc().load();
     h.mc().adapt(50);
-    detail::add_hybrid(out.ladder, h.run(p.rung_cycles));
+    out.ladder.add(h.run(p.rung_cycles));
     ++out.rungs;
     if (!compress_to(std::min(phi_g, first + double(k) * p.ladder_step), seed + std::uint64_t(k))) return out;
   }
@@ -309,7 +295,7 @@ pd_swap_result prepare_pd_swap(hard_sphere_system<Dim, S>& sys, double phi_g, co
   for (long c = 0; c < 2 * half; c += block) {
     const auto r = h.run(block);
     (c < half ? z1 : z2).push_back(r.md.reduced_pressure());
-    detail::add_hybrid(out.equilibration, r);
+    out.equilibration.add(r);
   }
   out.pressure_first_half = block_average(z1);
   out.pressure_second_half = block_average(z2);

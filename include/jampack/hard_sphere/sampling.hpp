@@ -131,11 +131,7 @@ sampling_result sample_hard_spheres(hard_sphere_system<Dim, S>& sys, const sampl
     for (int b = 0; b < p.blocks; ++b) {
       const auto r = h.run(per_block);
       z.push_back(r.md.reduced_pressure());
-      total.md.collisions += r.md.collisions;
-      total.md.time += r.md.time;
-      total.md.wall_seconds += r.md.wall_seconds;
-      total.md.n = r.md.n;
-      total.mc.add(r.mc);
+      total.add(r);
       if (r.md_status == edmd_status::overlap) { out.ok = false; out.status = "overlap"; break; }
     }
     out.collisions = total.md.collisions;
