@@ -12,8 +12,8 @@
 /// sits in adjacent cells and the minimum image is the colliding image), Andersen kicks and
 /// cell rebuilds when growing spheres outgrow the cells. One pending event per particle in an
 /// indexed calendar (EventCalendar; bucket_calendar by default); an event whose partner
-/// collided since it was predicted is recognised by the partner's collision count and
-/// re-predicted.
+/// collided since it was predicted is recognised by epochs (a counter of velocity changes: the
+/// partner's last change is later than the prediction) and re-predicted.
 ///
 /// Cost per event (issue 10's benchmark, docs/performance.md): a prediction scans 3^Dim cells
 /// of about one particle each. The cells are blocks of ids (no linked lists); the particles are
@@ -329,10 +329,10 @@ class edmd {
       }
       advance_clock(t_ev);
       auto& pi = m_p_[static_cast<std::size_t>(i)];
-      auto& ev = m_ev[static_cast<std::size_t>(i)];
+      auto& ev = m_b[static_cast<std::size_t>(i)];
       if (ev.t_coll <= ev.t_cross) {
         const index_type j = ev.partner;
-        if (m_count[static_cast<std::size_t>(j)] != ev.partner_count) {
+        if (m_b[static_cast<std::size_t>(j)].epoch > ev.predicted) {
           ++m_stats.stale_events;
           move_to_now(pi);
           predict_all(i);
@@ -381,12 +381,19 @@ class edmd {
     std::array<S, Dim> v;
     S d0;                  ///< diameter at time 0 of the clock
   };
-  struct event {
-    S t_coll;
-    S t_cross;
+  /// Everything an event reads and writes about particle i besides its trajectory, in one
+  /// cache line (3D doubles) instead of five arrays. Measured (docs/performance.md): no change
+  /// of the rate beyond the machine's noise; kept because one record is simpler to keep right.
+  struct alignas(64) book {
+    S t_coll;                     ///< predicted collision (absolute time; +inf: none)
+    S t_cross;                    ///< next cell-wall crossing
+    std::uint64_t predicted;      ///< the epoch at which t_coll was predicted
+    std::uint64_t epoch;          ///< the epoch of this particle's last change of velocity
     index_type partner;
-    int cross;  ///< 2 axis + (1 if moving up)
-    std::uint64_t partner_count;
+    int cross;                    ///< 2 axis + (1 if moving up)
+    int cell;                     ///< flat cell index
+    int slot;                     ///< place in its cell block
+    std::array<int, Dim> cc;      ///< cell coordinates
   };
 
   edmd_result finish(edmd_result& out, const edmd_statistics& before, std::chrono::steady_clock::time_point wall0) {
@@ -448,11 +455,7 @@ class edmd {
     m_cap = 8;  // a count and 7 ids; grows (doubles) the first time a cell overflows
     m_cells.assign(m_n_cells * m_cap, -1);
     for (std::size_t c = 0; c < m_n_cells; ++c) m_cells[c * m_cap] = 0;
-    m_slot.assign(n, 0);
-    m_cell.assign(n, 0);
-    m_cc.assign(n, {});
-    m_count.assign(n, 0);
-    m_ev.assign(n, event{});
+    m_b.assign(n, book{});
     for (auto& q : m_p_) {
       move_to_now(q);
       for (int k = 0; k < Dim; ++k) {
@@ -462,8 +465,8 @@ class edmd {
     }
     sort_by_cell();
     for (std::size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < Dim; ++k) m_cc[i][k] = cell_coordinate(m_p_[i], k);
-      insert(static_cast<index_type>(i), flat(m_cc[i]));
+      for (int k = 0; k < Dim; ++k) m_b[i].cc[k] = cell_coordinate(m_p_[i], k);
+      insert(static_cast<index_type>(i), flat(m_b[i].cc));
     }
     size_candidates();
     m_cal.reset(static_cast<index_type>(n));
@@ -512,16 +515,16 @@ class edmd {
     if (static_cast<std::size_t>(cell_block(c)[0]) + 1 == m_cap) grow_cells();
     index_type* block = cell_block(c);
     const auto si = static_cast<std::size_t>(i);
-    m_cell[si] = c;
-    m_slot[si] = block[0];
+    m_b[si].cell = c;
+    m_b[si].slot = block[0];
     block[1 + block[0]++] = i;
   }
   void remove(index_type i) noexcept {
     const auto si = static_cast<std::size_t>(i);
-    index_type* block = cell_block(m_cell[si]);
+    index_type* block = cell_block(m_b[si].cell);
     const index_type last = block[block[0]--];
-    block[1 + m_slot[si]] = last;
-    m_slot[static_cast<std::size_t>(last)] = m_slot[si];
+    block[1 + m_b[si].slot] = last;
+    m_b[static_cast<std::size_t>(last)].slot = m_b[si].slot;
   }
   /// A cell is full: every cell gets twice the room (rare: at most log2 of the densest cell).
   void grow_cells() {
@@ -623,7 +626,7 @@ class edmd {
   }
   S crossing_time(index_type i, int& which) const noexcept {
     const particle& q = m_p_[static_cast<std::size_t>(i)];
-    const auto& c = m_cc[static_cast<std::size_t>(i)];
+    const auto& c = m_b[static_cast<std::size_t>(i)].cc;
     S best = std::numeric_limits<S>::infinity();
     which = 0;
     for (int k = 0; k < Dim; ++k) {
@@ -640,7 +643,7 @@ class edmd {
   /// `layer` = 2 axis + up, the cells just entered by a crossing).
   template <class Visit>
   void for_each_neighbor_cell(index_type i, int layer, Visit&& visit) const noexcept {
-    const auto& c = m_cc[static_cast<std::size_t>(i)];
+    const auto& c = m_b[static_cast<std::size_t>(i)].cc;
     std::array<std::array<int, 3>, Dim> opts;
     std::array<int, Dim> count;
     for (int k = 0; k < Dim; ++k) {
@@ -665,7 +668,7 @@ class edmd {
     }
   }
   void predict_all(index_type i) noexcept {
-    auto& ev = m_ev[static_cast<std::size_t>(i)];
+    auto& ev = m_b[static_cast<std::size_t>(i)];
     S best = std::numeric_limits<S>::infinity();
     index_type partner = -1;
     for_each_neighbor_cell(i, -1, [&](int c) { prefetch(c); });
@@ -676,10 +679,10 @@ class edmd {
     m_cal.update(i, std::min(ev.t_coll, ev.t_cross));
   }
   void set_event(index_type i, S t, index_type partner) noexcept {
-    auto& ev = m_ev[static_cast<std::size_t>(i)];
+    auto& ev = m_b[static_cast<std::size_t>(i)];
     ev.t_coll = t;
     ev.partner = partner;
-    ev.partner_count = partner >= 0 ? m_count[static_cast<std::size_t>(partner)] : 0;
+    ev.predicted = m_epoch;
   }
 
   // ---- events ------------------------------------------------------------------------------
@@ -710,19 +713,18 @@ class edmd {
     m_K += q * a;  // exact: 0.5 (|v_i'|^2 + |v_j'|^2 - |v_i|^2 - |v_j|^2) = q (vn + q) = q a
     m_stats.virial += double(sigma * q);
     ++m_stats.collisions;
-    ++m_count[static_cast<std::size_t>(i)];
-    ++m_count[static_cast<std::size_t>(j)];
+    m_b[static_cast<std::size_t>(i)].epoch = m_b[static_cast<std::size_t>(j)].epoch = ++m_epoch;
     predict_all(i);
     predict_all(j);
   }
   void cross(index_type i) {
     ++m_stats.cell_crossings;
     auto& q = m_p_[static_cast<std::size_t>(i)];
-    auto& ev = m_ev[static_cast<std::size_t>(i)];
+    auto& ev = m_b[static_cast<std::size_t>(i)];
     move_to_now(q);
     const int k = ev.cross / 2;
     const bool up = (ev.cross & 1) != 0;
-    auto& c = m_cc[static_cast<std::size_t>(i)];
+    auto& c = m_b[static_cast<std::size_t>(i)].cc;
     remove(i);
     if (up) {
       if (++c[k] == m_nc[k]) { c[k] = 0; q.r[k] -= m_l[k]; }
@@ -732,7 +734,7 @@ class edmd {
     insert(i, flat(c));
     // The stored collision stays exact if its partner has not collided since (its trajectory is
     // unchanged); then only the slab of newly adjacent cells can hold an earlier one.
-    const bool keep = ev.partner < 0 || m_count[static_cast<std::size_t>(ev.partner)] == ev.partner_count;
+    const bool keep = ev.partner < 0 || m_b[static_cast<std::size_t>(ev.partner)].epoch <= ev.predicted;
     if (keep) {
       S best = ev.t_coll;
       index_type partner = ev.partner;
@@ -756,7 +758,7 @@ class edmd {
       q.v[k] = sd * S(m_rng.normal());
       m_K += q.v[k] * q.v[k] / 2;
     }
-    ++m_count[static_cast<std::size_t>(i)];
+    m_b[static_cast<std::size_t>(i)].epoch = ++m_epoch;
     predict_all(i);
   }
   void rescale_velocities() {
@@ -767,7 +769,8 @@ class edmd {
       for (int k = 0; k < Dim; ++k) q.v[k] *= f;
     }
     m_K = kinetic_energy_now();
-    for (std::size_t i = 0; i < m_p_.size(); ++i) ++m_count[i];
+    ++m_epoch;
+    for (auto& b : m_b) b.epoch = m_epoch;
     for (std::size_t i = 0; i < m_p_.size(); ++i) predict_all(static_cast<index_type>(i));
   }
   void schedule_thermostat() noexcept {
@@ -786,15 +789,11 @@ class edmd {
   rng m_rng;
   std::vector<particle> m_p_;         ///< in cell order (sort_by_cell)
   std::vector<index_type> m_order;     ///< system index of each internal particle
-  std::vector<event> m_ev;
-  std::vector<std::uint64_t> m_count;
+  std::vector<book> m_b;               ///< per internal particle: events, counts, cell place
   std::array<int, Dim> m_nc{};
   std::array<S, Dim> m_w{}, m_l{};
-  std::vector<std::array<int, Dim>> m_cc;
-  std::vector<int> m_cell;
   std::vector<index_type> m_cells;     ///< cell blocks of m_cap: count, then ids (cell_block)
   std::size_t m_n_cells = 0;
-  std::vector<int> m_slot;             ///< each particle's place in its cell
   std::size_t m_cap = 8;
   std::vector<S> m_candidates;         ///< candidate_fields columns of candidate_room
   std::vector<index_type> m_candidate_id;
@@ -809,6 +808,10 @@ class edmd {
   S m_t_rebuild = std::numeric_limits<S>::infinity();
   S m_min_ratio = std::numeric_limits<S>::infinity();
   bool m_cells_ok = false;
+  /// Counts the changes of velocity (collisions, kicks, rescales): a prediction is stale when
+  /// its partner's last change is later than the prediction, which is read from the predicting
+  /// particle's own record and the partner's (no load of the partner at prediction time).
+  std::uint64_t m_epoch = 0;
   edmd_statistics m_stats;
 };
 
