@@ -1,4 +1,4 @@
-# libFuzzer targets for the file readers (docs/reliability.md). Built only with
+# libFuzzer targets for the file readers and the programs' options (docs/reliability.md). Built only with
 # -DJAMPACK_BUILD_FUZZERS=ON and clang (libFuzzer ships with clang), e.g.
 #   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DJAMPACK_BUILD_FUZZERS=ON \
 #         -DJAMPACK_BUILD_TESTS=OFF -DJAMPACK_BUILD_EXAMPLES=OFF -DJAMPACK_BUILD_BENCHMARKS=OFF
@@ -22,3 +22,8 @@ endfunction()
 
 jampack_add_fuzzer(fuzz_lammps_data)
 jampack_add_fuzzer(fuzz_extended_xyz)
+# the programs' option parsing and checks (examples/tools/<program>_options.hpp)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+jampack_add_fuzzer(fuzz_options)
+target_link_libraries(fuzz_options PRIVATE Boost::program_options)
+target_include_directories(fuzz_options PRIVATE ${PROJECT_SOURCE_DIR}/examples/tools)

@@ -15,7 +15,7 @@ cmake -S . -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Debug -DJA
   -DJAMPACK_BUILD_TESTS=OFF -DJAMPACK_BUILD_EXAMPLES=OFF -DJAMPACK_BUILD_BENCHMARKS=OFF > "$build/configure.log"
 cmake --build "$build" --target fuzzers -j"${JOBS:-2}" > "$build/build.log"
 status=0
-for t in lammps_data extended_xyz; do
+for t in lammps_data extended_xyz options; do
   work="$build/smoke/$t"
   rm -rf "$work"
   mkdir -p "$work"

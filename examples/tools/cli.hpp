@@ -27,10 +27,30 @@ namespace po = boost::program_options;
 /// Exit codes: 0 done, 1 the computation did not reach its goal (status says why), 2 bad input.
 enum exit_code : int { exit_ok = 0, exit_failed = 1, exit_bad_input = 2 };
 
+/// Boost.Program_options 1.74 builds its error messages by replacing placeholders such as
+/// %canonical_option% in a loop that never ends when the replacement holds the placeholder
+/// again: `--%canonical_option%` hung every program (found by fuzz/fuzz_options.cpp). An
+/// argument with a %name% of lower-case letters and underscores is refused before parsing.
+inline void refuse_placeholders(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    for (auto p = a.find('%'); p != std::string::npos;) {
+      const auto q = a.find('%', p + 1);
+      if (q == std::string::npos) break;
+      const auto name = a.substr(p + 1, q - p - 1);
+      if (!name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string::npos)
+        jampack::detail::throw_invalid("command-line argument ", i, " ('", a, "') holds '%", name,
+                                       "%', which the option parser cannot report; remove the '%' signs");
+      p = q;
+    }
+  }
+}
+
 /// Parses argv; prints help and returns false on --help. Throws po::error on unknown or
 /// malformed options (main turns that into exit 2 with the message).
 inline bool parse(int argc, char** argv, const po::options_description& desc, po::variables_map& vm,
                   const std::string& usage) {
+  refuse_placeholders(argc, argv);
   po::store(po::command_line_parser(argc, argv).options(desc).run(), vm);
   if (vm.count("help")) {
     std::cout << usage << "\n\n" << desc << "\n";
@@ -118,6 +138,17 @@ inline constexpr const char* precision_choices = "double | long-double | quad (q
 #else
 inline constexpr const char* precision_choices = "double | long-double (quad: a build with JAMPACK_QUAD)";
 #endif
+
+/// --precision and --potential name choices this build has (dispatch checks them again, with
+/// the combination quad + hertzian); a check before any file is read.
+inline void check_precision_and_potential(const po::variables_map& vm) {
+  require_name(vm, "precision", [](const std::string& p) {
+#ifdef JAMPACK_HAS_QUAD
+    if (p == "quad") return true;
+#endif
+    return p == "double" || p == "long-double"; }, precision_choices);
+  require_name(vm, "potential", [](const std::string& p) { return p == "harmonic" || p == "hertzian"; }, "harmonic or hertzian");
+}
 
 /// Calls body.template operator()<Dim, S, Pot>() for the run-time choices.
 template <class Body>

@@ -8,6 +8,7 @@
 //   jampack-hs --input eq.data --method swap --relaxation --sample-every 10 --fs-output fs.csv
 
 #include "cli.hpp"
+#include "hs_options.hpp"
 #include "run_options.hpp"
 
 #include <fstream>
@@ -75,8 +76,6 @@ int run(const tools::po::variables_map& vm) {
   } else {
     const int n = vm["N"].as<int>();
     const double phi = vm["phi"].as<double>();
-    if (n < 2) detail::throw_invalid("--N is ", n, "; hard spheres need N >= 2");
-    if (!(phi > 0 && phi < 1)) detail::throw_invalid("--phi is ", phi, "; it must lie in (0, 1)");
     sys = random_hard_spheres<Dim>(diameters_for(vm["sizes"].as<std::string>(), n, seed), phi, seed);
   }
   if (vm.count("relaxation")) return run_relaxation(sys, vm);
@@ -90,11 +89,6 @@ int run(const tools::po::variables_map& vm) {
   sp.blocks = vm["blocks"].as<int>();
   sp.equilibration = vm["equilibrate"].as<double>();
   sp.seed = seed + 17;
-  const bool is_md = method == hard_sphere_method::edmd;
-  if (is_md && vm["sweeps"].defaulted() == false) detail::throw_invalid("--sweeps is for mc, swap and hybrid; EDMD runs for --time");
-  if (!is_md && sp.sweeps == 0 && !(method == hard_sphere_method::hybrid && sp.time > 0))
-    detail::throw_invalid("--method ", vm["method"].as<std::string>(), " needs --sweeps S > 0");
-  if (!(sp.p_swap >= 0 && sp.p_swap <= 1)) detail::throw_invalid("--p-swap is ", sp.p_swap, "; it must lie in [0, 1]");
 
   // the fixed-density run first (e.g. BD: MC at 0.363), then the compression if asked
   tools::progress_line progress;
@@ -148,34 +142,10 @@ int run(const tools::po::variables_map& vm) {
 int main(int argc, char** argv) {
   return tools::guarded("jampack-hs", [&] {
     namespace po = tools::po;
-    po::options_description desc("Options");
-    desc.add_options()("help,h", "show this help")
-        ("input", po::value<std::string>(), "start from this configuration (.data, .xyz); must have no overlap")
-        ("dim", po::value<int>()->default_value(3), "without --input: 2 or 3")
-        ("sizes", po::value<std::string>()->default_value("mono"), "without --input: mono | bd | pd")
-        ("N", po::value<int>()->default_value(500), "without --input: number of spheres")
-        ("phi", po::value<double>()->default_value(0.40), "without --input: packing fraction (random insertion + LS growth)")
-        ("seed", po::value<std::uint64_t>()->default_value(1), "random seed")
-        ("method", po::value<std::string>()->default_value("edmd"), "mc | swap | edmd | hybrid")
-        ("sweeps", po::value<long>()->default_value(0), "MC sweeps (mc, swap) or hybrid cycles (1 sweep + --md-time of EDMD each)")
-        ("time", po::value<double>()->default_value(0.0), "EDMD time (edmd; hybrid without --sweeps)")
-        ("p-swap", po::value<double>()->default_value(0.2), "probability that an MC trial is a swap (swap, hybrid)")
-        ("andersen-rate", po::value<double>()->default_value(0.1), "Andersen kicks per particle per unit time (edmd, hybrid)")
-        ("blocks", po::value<int>()->default_value(20), "blocks for the pressure error bar")
-        ("equilibrate", po::value<double>()->default_value(0.25), "unmeasured run first, as a fraction of --sweeps / --time")
-        ("grow-to", po::value<double>(), "afterwards, LS compression to this packing fraction")
-        ("until-pressure", po::value<double>(), "afterwards, LS compression until beta P / rho reaches this")
-        ("growth-rate", po::value<double>()->default_value(1e-3), "LS growth rate g (dD/dt = g D)")
-        ("max-collisions", po::value<long>()->default_value(2000000000L), "collision budget of the compression")
-        ("relaxation", "instead: sample F_s(k, t) until it falls to 1/e and report tau_alpha (edmd, swap, mc, hybrid)")
-        ("k", po::value<double>()->default_value(0.0), "--relaxation: wavenumber (0: first peak of S(k) of the start)")
-        ("sample-every", po::value<double>()->default_value(1.0), "--relaxation: EDMD time, MC sweeps or hybrid cycles between samples")
-        ("max-samples", po::value<long>()->default_value(1000), "--relaxation: give up after this many samples")
-        ("md-time", po::value<double>()->default_value(1.0), "--relaxation with hybrid: EDMD time per cycle (one swap sweep each)")
-        ("fs-output", po::value<std::string>(), "--relaxation: write t, F_s, CPU seconds as CSV")
-        ("output", po::value<std::string>(), "write the final configuration (.data LAMMPS, .xyz extended XYZ)");
+    const auto desc = tools::hs_options();
     po::variables_map vm;
-    if (!tools::parse(argc, argv, desc, vm, "jampack-hs: thermal hard spheres (MC, swap MC, EDMD, hybrid)")) return 0;
+    if (!tools::parse(argc, argv, desc, vm, tools::hs_usage)) return 0;
+    tools::check_hs_options(vm);
     const int dim = vm.count("input") ? tools::start_dimension(vm) : vm["dim"].as<int>();
     if (dim == 2) return run<2>(vm);
     if (dim == 3) return run<3>(vm);

@@ -10,6 +10,7 @@
 //   jampack-jam --N 500 --trajectory search.xyz --every 100   (frames of the search, for OVITO)
 //   mpirun -np 4 jampack-jam --N 2000 --samples 16 --threads 2     (built with JAMPACK_MPI)
 
+#include "jam_options.hpp"
 #include "jam_sample.hpp"
 #include "mpi_job.hpp"
 
@@ -154,33 +155,10 @@ int jam(const tools::po::variables_map& vm, const tools::mpi_job& job) {
 int main(int argc, char** argv) {
   const tools::mpi_job job(argc, argv);
   return tools::guarded("jampack-jam", [&] {
-    tools::po::options_description desc("Options");
-    desc.add_options()("help,h", "show this help");
-    tools::add_start_options(desc, 0.60);
-    tools::add_minimizer_options(desc);
-    tools::add_jamming_options(desc);
-    desc.add_options()
-        ("samples", tools::po::value<int>()->default_value(1), "independent samples (seeds seed, seed+1, ...)")
-        ("threads", tools::po::value<int>()->default_value(0), "worker threads (0: all cores), per rank under mpirun")
-        ("eos-to", tools::po::value<double>(), "after the search: isotropic compression to this phi")
-        ("eos-step", tools::po::value<double>()->default_value(1e-4), "isotropic compression step")
-        ("csv", tools::po::value<std::string>(), "equation of state, one row a compression step")
-        ("output", tools::po::value<std::string>(), "final configuration(s); _k inserted per sample when --samples > 1");
-    tools::add_preparation_options(desc);
-    tools::add_thermal_start_options(desc);
-    tools::add_trajectory_options(desc, "--trajectory: a frame every this many minimizations of the search and the annealing (and the end)");
-    tools::add_checkpoint_options(desc);
+    const auto desc = tools::jam_options();
     tools::po::variables_map vm;
-    if (!tools::parse(argc, argv, desc, vm, "jampack-jam: jamming densities")) return 0;
-    tools::require<int>(vm, "samples", [](int s) { return s >= 1; }, "it must be >= 1");
-    tools::require<long>(vm, "every", [](long e) { return e >= 1; }, "it must be >= 1");
-    tools::require<double>(vm, "dphi-min", [](double d) { return d > 0; }, "it must be > 0");
-    tools::check_start_and_minimizer(vm);
-    tools::check_checkpoint_options(vm);
-    tools::require<double>(vm, "eos-to", tools::in_unit_interval, "it must lie in (0, 1)");
-    tools::require_name(vm, "prepare", [](const std::string& p) { return p == "random" || p == "hard-spheres" || p == "thermal" || p == "swap"; },
-                        "random, hard-spheres, thermal or swap");
-    tools::check_thermal_start(vm);
+    if (!tools::parse(argc, argv, desc, vm, tools::jam_usage)) return 0;
+    tools::check_jam_options(vm);
     return tools::dispatch(tools::start_dimension(vm), vm["precision"].as<std::string>(), vm["potential"].as<std::string>(),
                            [&]<int Dim, class S, class Pot>() { return jam<Dim, S, Pot>(vm, job); });
   });

@@ -2,7 +2,7 @@
 //
 //   jampack-measure --input packing.data [--potential harmonic|hertzian] [--precision double|long-double|quad]
 
-#include "cli.hpp"
+#include "measure_options.hpp"
 
 namespace {
 
@@ -46,13 +46,10 @@ int measure(const std::string& input) {
 
 int main(int argc, char** argv) {
   return tools::guarded("jampack-measure", [&] {
-    tools::po::options_description desc("Options");
-    desc.add_options()("help,h", "show this help")
-        ("input", tools::po::value<std::string>()->required(), "configuration (.data LAMMPS, .xyz extended XYZ)")
-        ("potential", tools::po::value<std::string>()->default_value("harmonic"), "harmonic | hertzian")
-        ("precision", tools::po::value<std::string>()->default_value("double"), tools::precision_choices);
+    const auto desc = tools::measure_options();
     tools::po::variables_map vm;
-    if (!tools::parse(argc, argv, desc, vm, "jampack-measure: observables of a configuration")) return 0;
+    if (!tools::parse(argc, argv, desc, vm, tools::measure_usage)) return 0;
+    tools::check_measure_options(vm);
     const auto& input = vm["input"].as<std::string>();
     const int dim = jampack::configuration_dimension(input);  // the header alone
     return tools::dispatch(dim, vm["precision"].as<std::string>(), vm["potential"].as<std::string>(),

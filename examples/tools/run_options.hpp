@@ -98,6 +98,7 @@ inline void check_start_and_minimizer(const po::variables_map& vm) {
   if (!vm.count("input")) check_memory_for(vm["N"].as<int>());
   require<double>(vm, "phi", in_unit_interval, "it must lie in (0, 1)");
   require<int>(vm, "dim", [](int d) { return d == 2 || d == 3; }, "choose 2 or 3");
+  check_precision_and_potential(vm);
   require_name(vm, "sizes", [](const std::string& s) { return s == "mono" || s == "bd" || s == "pd"; },
                jampack::size_distribution_names);
   require_name(vm, "minimizer", jampack::is_minimizer_name, jampack::minimizer_names);

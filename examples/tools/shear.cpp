@@ -17,6 +17,7 @@
 // everything it had), 2 on bad input.
 
 #include "checkpointing.hpp"
+#include "shear_options.hpp"
 
 #include <memory>
 
@@ -224,56 +225,11 @@ int shear(const tools::po::variables_map& vm, const Ensemble& ensemble) {
 
 int main(int argc, char** argv) {
   return tools::guarded("jampack-shear", [&] {
-    tools::po::options_description desc("Options");
-    desc.add_options()("help,h", "show this help");
-    tools::add_start_options(desc);
-    tools::add_minimizer_options(desc);
-    desc.add_options()
-        ("dgamma", tools::po::value<double>()->default_value(1e-4), "strain step")
-        ("gamma-max", tools::po::value<double>()->default_value(0.3), "uniform shear: total strain")
-        ("cyclic-amplitude", tools::po::value<double>(), "cyclic shear 0 -> A -> 0 -> -A -> 0 with this A")
-        ("cycles", tools::po::value<long>()->default_value(10), "cyclic shear: number of cycles")
-        ("return-tolerance", tools::po::value<double>()->default_value(1e-8), "cyclic: absorbing when every particle returns within this")
-        ("stop-when-absorbed", tools::po::value<bool>()->default_value(true), "cyclic: stop at the absorbing cycle")
-        ("stress-threshold", tools::po::value<double>()->default_value(1e-11), "gamma_j: first strain with sigma_xz above this (paper: BD 1e-11, PD 1e-8)")
-        ("ensemble", tools::po::value<std::string>()->default_value("volume"), "volume (minimize U) | pressure (minimize H = U + P V)")
-        ("pressure", tools::po::value<double>(), "--ensemble pressure: the imposed pressure P > 0")
-        ("ptol", tools::po::value<double>()->default_value(1e-4), "--ensemble pressure: converged when also |P - P*| / P* < ptol")
-        ("steady-from", tools::po::value<double>(), "steady-state window starts at this strain (default: the last third)")
-        ("csv", tools::po::value<std::string>(), "time series, one row a step (_k inserted per sample with several samples)")
-        ("output", tools::po::value<std::string>(), "final configuration (.data or .xyz; _k inserted per sample)")
-        ("samples", tools::po::value<int>()->default_value(1), "without --input: independent random starts (seeds seed, seed+1, ...)")
-        ("inputs", tools::po::value<std::string>(), "one sample per file matching this pattern ('dir/*.data', sorted)")
-        ("threads", tools::po::value<int>()->default_value(0), "several samples: worker threads (0: all cores)")
-        ("average-csv", tools::po::value<std::string>(), "several samples: the sample-averaged curve (mean and sem at each strain)")
-        ("steady-window", tools::po::value<double>()->default_value(0.2), "several samples: the averaged steady state over the last this much strain")
-        ("steady-tolerance", tools::po::value<double>()->default_value(2e-4), "several samples, constant P: steady when |drift of <phi>| across the window is below this");
-    tools::add_trajectory_options(desc, "--trajectory: a frame every this many strain steps (and the relaxed start)");
-    tools::add_checkpoint_options(desc);
+    const auto desc = tools::shear_options();
     tools::po::variables_map vm;
-    if (!tools::parse(argc, argv, desc, vm, "jampack-shear: athermal quasistatic shear")) return 0;
-    tools::require<double>(vm, "dgamma", [](double d) { return d > 0; }, "it must be > 0");
-    tools::require<double>(vm, "gamma-max", [](double g) { return g >= 0; }, "it must be >= 0");
-    tools::require<double>(vm, "cyclic-amplitude", [](double a) { return a > 0; }, "it must be > 0");
-    tools::require<long>(vm, "cycles", [](long c) { return c >= 0; }, "it must be >= 0");
-    tools::check_step_count(vm);
-    tools::require<long>(vm, "every", [](long e) { return e >= 1; }, "it must be >= 1");
-    tools::require<int>(vm, "samples", [](int n) { return n >= 1; }, "it must be >= 1");
-    tools::require<int>(vm, "threads", [](int t) { return t >= 0; }, "it must be >= 0 (0: all cores)");
-    tools::require<double>(vm, "steady-window", [](double w) { return w > 0; }, "it must be > 0");
-    tools::require<double>(vm, "steady-tolerance", [](double t) { return t > 0; }, "it must be > 0");
-    if (vm.count("inputs") && (vm.count("input") || vm["samples"].as<int>() > 1))
-      jampack::detail::throw_invalid("--inputs gives the samples itself: drop --input and --samples");
-    if (vm.count("input") && vm["samples"].as<int>() > 1)
-      jampack::detail::throw_invalid("--samples ", vm["samples"].as<int>(), " needs random starts; for files use --inputs 'pattern'");
-    if (vm.count("inputs")) (void)tools::input_files(vm);  // refuses a pattern that matches nothing, before any work
-    tools::check_start_and_minimizer(vm);
-    tools::require_name(vm, "ensemble", [](const std::string& e) { return e == "volume" || e == "pressure"; }, "volume or pressure");
+    if (!tools::parse(argc, argv, desc, vm, tools::shear_usage)) return 0;
+    tools::check_shear_options(vm);
     const bool at_pressure = vm["ensemble"].as<std::string>() == "pressure";
-    if (at_pressure && !vm.count("pressure")) jampack::detail::throw_invalid("--ensemble pressure needs --pressure P");
-    tools::require<double>(vm, "pressure", [](double p) { return p > 0 && std::isfinite(p); }, "it must be finite and > 0");
-    tools::require<double>(vm, "ptol", [](double t) { return t > 0; }, "it must be > 0");
-    tools::check_checkpoint_options(vm);
     return tools::dispatch(tools::start_dimension(vm), vm["precision"].as<std::string>(), vm["potential"].as<std::string>(),
                            [&]<int Dim, class S, class Pot>() {
                              if (at_pressure) return shear<Dim, S, Pot>(vm, constant_pressure<S>{S(vm["pressure"].as<double>()), vm["ptol"].as<double>()});

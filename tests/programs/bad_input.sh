@@ -16,6 +16,13 @@ expect_fail "--dim is 4" out.data "$G" --dim 4 --output out.data
 expect_fail "--sizes is 'tri'" out.data "$G" --sizes tri --output out.data
 expect_fail "output" - "$G" --N 10
 expect_fail "cannot open .*nonexistent/x.data" - "$G" --N 10 --output nonexistent/x.data
+# Boost.Program_options loops forever on its own placeholders in an argument (fuzz/fuzz_options.cpp)
+expect_fail "argument 1 \('--%canonical_option%'\) holds '%canonical_option%'" out.data timeout 20 "$G" --%canonical_option% --output out.data
+expect_fail "holds '%canonical_option%'" - timeout 20 "$BIN/jampack-hs" -%canonical_option%-grow-to
+# jampack-hs checks every option before it makes its start (10^6 spheres would take minutes)
+expect_fail "--method is 'foo'; choose mc, swap, edmd or hybrid" out.data timeout 20 "$BIN/jampack-hs" --N 1000000 --method foo --output out.data
+expect_fail "--p-swap is 2" - timeout 20 "$BIN/jampack-hs" --N 1000000 --method swap --sweeps 10 --p-swap 2
+expect_fail "--method swap needs --sweeps S > 0" - timeout 20 "$BIN/jampack-hs" --N 1000000 --method swap
 
 "$G" --N 100 --phi 0.6 --output good.data > /dev/null
 expect_fail "cannot open input file 'missing.data'" - "$M" --input missing.data
