@@ -20,6 +20,19 @@ if(JAMPACK_MPI)  # its samples over the ranks when started by mpirun (tools/mpi_
 endif()
 jampack_add_program(trace-relaxation studies/trace_relaxation.cpp)
 jampack_add_program(jampack-hs tools/hs.cpp)
+# Portable twins of the five programs: compiled without -march, so they run the generic force
+# loop where the programs run the SIMD kernel (and no FMA contraction anywhere);
+# tests/programs/native_portable.sh checks that the two builds agree to the tolerances it states
+# (docs/reliability.md). Double and long double only (no quad: its instantiations are the
+# slowest part of the build).
+if(JAMPACK_NATIVE AND JAMPACK_PORTABLE_TWINS)
+  foreach(p generate measure shear jam hs)
+    add_executable(jampack-${p}-portable tools/${p}.cpp)
+    target_link_libraries(jampack-${p}-portable PRIVATE jampack::jampack Boost::program_options)
+    target_include_directories(jampack-${p}-portable PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+    target_compile_options(jampack-${p}-portable PRIVATE ${JAMPACK_WARNINGS} -O3 -DNDEBUG)
+  endforeach()
+endif()
 # G from linear response against the AQS slope (docs/stability.md); needs Spectra (libspectra-dev)
 find_path(JAMPACK_SPECTRA_INCLUDE_DIR Spectra/SymEigsShiftSolver.h)
 if(JAMPACK_SPECTRA_INCLUDE_DIR)

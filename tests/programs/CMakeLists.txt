@@ -6,6 +6,12 @@ if(JAMPACK_BUILD_EXAMPLES)
                      ${CMAKE_CURRENT_BINARY_DIR}/${script})
   endforeach()
 endif()
+# native programs against their portable twins (examples/CMakeLists.txt)
+if(JAMPACK_BUILD_EXAMPLES AND JAMPACK_NATIVE AND JAMPACK_PORTABLE_TWINS)
+  add_test(NAME programs_native_portable
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/native_portable.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   ${CMAKE_CURRENT_BINARY_DIR}/native_portable)
+endif()
 # jampack-jam over 2 MPI ranks against 2 threads (issue 13); skipped (exit 77) without MPI.
 if(JAMPACK_BUILD_EXAMPLES)
   set(jampack_mpiexec "")
