@@ -94,6 +94,23 @@ TEST_CASE_TEMPLATE("round_nearest rounds the largest scalar below 1/2 to 0, its 
   CHECK(detail::round_nearest(-s) == S(0));
 }
 
+TEST_CASE_TEMPLATE("round_nearest of NaN, infinities and magnitudes beyond 2^62 is its argument, without an out-of-range cast",
+                   S, JT_SCALARS) {
+  // these used to be cast to long long, undefined behaviour (UBSan: float-cast-overflow); every
+  // finite scalar this large is an integer in double, so the argument is its nearest integer
+  CHECK(jt::isnan(detail::round_nearest(std::numeric_limits<S>::quiet_NaN())));
+  CHECK(detail::round_nearest(std::numeric_limits<S>::infinity()) == std::numeric_limits<S>::infinity());
+  CHECK(detail::round_nearest(-std::numeric_limits<S>::infinity()) == -std::numeric_limits<S>::infinity());
+  for (const double e : {62.0, 63.0, 64.0, 100.0, 300.0}) {
+    const S big = jt::ldexp(S(1), static_cast<int>(e));
+    CHECK(detail::round_nearest(big) == big);
+    CHECK(detail::round_nearest(-big) == -big);
+  }
+  const S below = jt::ldexp(S(1), 62) - S(1024);  // the last range that takes the cast
+  CHECK(detail::round_nearest(below) == below);
+  CHECK(detail::round_nearest(S(-2.5)) == S(-3));
+}
+
 TEST_CASE_TEMPLATE("floor_fast is std::floor, on -0, tiny negatives and negative integers too", S, JT_SCALARS) {
   long mismatches = 0;
   for (S s : sample_values<S>()) {

@@ -22,6 +22,8 @@ TEST_CASE_TEMPLATE("a polydisperse list of 400 diameters with 500 positions is i
   CHECK_THROWS_WITH_AS(make_record(box, sizes, x), names_both, invalid_input);
   CHECK_THROWS_WITH_AS((box_for_packing_fraction<lees_edwards_box<3, S>>(sizes, 500, S(0.5))), names_both, invalid_input);
   CHECK_THROWS_WITH_AS((random_packing<lees_edwards_box<3, S>>(sizes, 500, S(0.5), 3)), names_both, invalid_input);
+  CHECK_THROWS_WITH_AS((packing_fraction<3>(sizes, 500, S(1728))), names_both, invalid_input);  // read past the list before
+  CHECK(double(packing_fraction<3>(sizes, 400, S(1728))) > 0);
   const scene s(harmonic<S>{}, sizes, box, all_pairs{});
   CHECK_THROWS_WITH_AS(s.check(x), names_both, invalid_input);
   // and the other way round: more diameters than positions

@@ -57,13 +57,20 @@ namespace detail {
 /// standard floating types the half is given the sign of s by copysign, not by `s >= 0 ? ..`,
 /// which compilers may turn into a branch on the sign of a separation (a coin toss per pair);
 /// the two agree for every finite s, -0 included.
+/// Beyond 2^62 in magnitude (and for NaN) s is returned as it is: the cast to long long would be
+/// undefined there, and every double that large is an integer already.
 template <class S>
 inline S round_nearest(S s) noexcept {
+  const S big = S(4611686018427387904.0L);  // 2^62
+  const bool small = s < big && s > -big;   // false for NaN
+  const S c = small ? s : S(0);
+  S r;
   if constexpr (std::is_floating_point_v<S>) {
-    return static_cast<S>(static_cast<long long>(s + std::copysign(S(0.5), s)));
+    r = static_cast<S>(static_cast<long long>(c + std::copysign(S(0.5), c)));
   } else {
-    return static_cast<S>(static_cast<long long>(s + (s >= S(0) ? S(0.5) : S(-0.5))));
+    r = static_cast<S>(static_cast<long long>(c + (c >= S(0) ? S(0.5) : S(-0.5))));
   }
+  return small ? r : s;
 }
 
 /// floor as a scalar, by the same cast (arguments here are fractional coordinates of moderate size).

@@ -17,10 +17,12 @@ constexpr S sphere_volume(S diameter) noexcept {
   else return pi / S(4) * diameter * diameter;
 }
 
-/// Sum of particle volumes of N particles (compensated).
+/// Sum of particle volumes of N particles (compensated). Throws invalid_input where the sizes
+/// do not describe N particles (a polydisperse list shorter than N was a read past its end).
 template <int Dim, Dispersity Sizes>
 typename Sizes::scalar_type particle_volume(const Sizes& sizes, index_type n) {
   using S = typename Sizes::scalar_type;
+  sizes.check(n);
   neumaier_sum<S> v;
   for (index_type i = 0; i < n; ++i) v.add(sphere_volume<Dim, S>(sizes.diameter(i)));
   return v.value();
