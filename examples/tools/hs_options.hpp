@@ -74,6 +74,8 @@ inline void check_hs_options(const po::variables_map& vm) {
   if (is_md && !vm["sweeps"].defaulted()) jampack::detail::throw_invalid("--sweeps is for mc, swap and hybrid; EDMD runs for --time");
   if (!is_md && vm["sweeps"].as<long>() == 0 && !(method == hard_sphere_method::hybrid && vm["time"].as<double>() > 0))
     jampack::detail::throw_invalid("--method ", vm["method"].as<std::string>(), " needs --sweeps S > 0");
+  require<long>(vm, "sweeps", [](long n) { return n >= 0; }, "it must be >= 0");
+  require<int>(vm, "blocks", [](int b) { return b >= 1; }, "it must be >= 1");
   require<double>(vm, "time", [](double t) { return t >= 0 && std::isfinite(t); }, "it must be finite and >= 0");
   require<double>(vm, "equilibrate", [](double e) { return e >= 0 && e < 1; }, "it must lie in [0, 1)");
 }
