@@ -5,6 +5,7 @@
 // are deterministic in the seed, so a resumed sample makes the same state again before it
 // reads its checkpoint.
 
+#include "checkpointing.hpp"
 #include "run_options.hpp"
 
 #include <cmath>
@@ -86,6 +87,17 @@ inline void check_thermal_start(const po::variables_map& vm) {
   require<double>(vm, "p-swap", [](double p) { return p >= 0 && p <= 1; }, "it must lie in [0, 1]");
 }
 
+/// The hard-sphere preparations run for minutes to an hour: a signal abandons them at once
+/// (within 65536 events) instead of when they end; the sample is then reported interrupted.
+inline void poll_interrupt() {
+  if (interrupt_requested()) throw interrupted();
+}
+inline jampack::random_start_parameters polled_start() {
+  jampack::random_start_parameters rp;
+  rp.poll = poll_interrupt;
+  return rp;
+}
+
 /// The record of sample k's thermal start: the diameters of the random start of that sample
 /// (--sizes, --N, seed --seed + k), prepared as --prepare says. The report says what it reached.
 template <int Dim>
@@ -95,8 +107,9 @@ jampack::configuration_record<double> thermal_start_record(const po::variables_m
   const auto d = random_record<double>(Dim, vm["sizes"].as<std::string>(), vm["N"].as<int>(), 0.3, seed).diameters;
   const double rate = growth_rate_of(vm);
   if (vm["prepare"].as<std::string>() == "thermal") {  // Methods (i)
-    auto sys = random_hard_spheres<Dim>(d, vm["hs-phi"].as<double>(), seed);
+    auto sys = random_hard_spheres<Dim>(d, vm["hs-phi"].as<double>(), seed, polled_start());
     bd_thermal_parameters p;
+    p.poll = poll_interrupt;
     p.sweeps = vm["mc-sweeps"].as<long>();
     p.target_pressure = vm["until-pressure"].as<double>();
     p.growth_rate = rate;
@@ -108,8 +121,9 @@ jampack::configuration_record<double> thermal_start_record(const po::variables_m
     return to_record(sys);
   }
   const double phi_g = vm["phi-g"].as<double>();  // Methods (ii)
-  auto sys = random_hard_spheres<Dim>(d, std::min(phi_g, 0.55), seed);
+  auto sys = random_hard_spheres<Dim>(d, std::min(phi_g, 0.55), seed, polled_start());
   pd_swap_parameters p;
+  p.poll = poll_interrupt;
   p.growth_rate = rate;
   p.cycles = vm["hybrid-cycles"].as<long>();
   p.ladder_step = vm["ladder-step"].as<double>();

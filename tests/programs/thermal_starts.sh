@@ -29,6 +29,19 @@ check "ladder start exit" $? "v == 0"
 check "two rungs (0.55, 0.56) below phi_g = 0.57" "$(value_of sample_0_hs_rungs l.txt)" "v == 2"
 check "swap sweeps: (2 rungs x 5 + 10) cycles x 50" "$(value_of sample_0_hs_swap_sweeps l.txt)" "v == 1000"
 check "the ladder ends at phi_g exactly" "$(value_of sample_0_hs_phi l.txt)" "v > 0.57 - 1e-9 && v < 0.57 + 1e-9"
+# SIGTERM in the middle of a preparation (the ladder to 0.62 at N = 500 takes minutes) ends the
+# run within seconds: status interrupted, exit 3, no packing written
+"$JAM" --sizes pd --N 500 --seed 5 --prepare swap --phi-g 0.62 --threads 1 --quiet --output sig.data > sig.txt 2> sig.err &
+pid=$!
+sleep 3
+kill -TERM $pid
+t0=$(date +%s)
+wait $pid
+rc=$?
+check "SIGTERM during the swap preparation: exit" $rc "v == 3"
+check "... seconds from the signal to the exit" $(( $(date +%s) - t0 )) "v <= 20"
+check "... summary status" "$(value_of status sig.txt)" 'v == "interrupted"'
+check "... no packing written (0: none)" "$(ls sig.data* 2>/dev/null | wc -l)" "v == 0"
 expect_fail "--ladder-step is -0.01" out.data "$JAM" --prepare swap --phi-g 0.6 --ladder-step -0.01 --output out.data
 expect_fail "--md-time is 0" out.data "$JAM" --prepare swap --phi-g 0.6 --md-time 0 --output out.data
 expect_fail "--prepare swap needs --phi-g" out.data "$JAM" --prepare swap --output out.data

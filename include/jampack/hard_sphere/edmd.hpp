@@ -42,6 +42,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -91,6 +92,10 @@ struct edmd_stop {
   double packing_fraction = std::numeric_limits<double>::infinity();  ///< with growth
   double reduced_pressure = std::numeric_limits<double>::infinity();  ///< window value of beta P / rho
   long pressure_window = 0;  ///< collisions per pressure window (0: 10 N)
+  /// Called every 65536 events of run() when set: a long run's way to notice a signal. It may
+  /// throw to abandon the run; the driver and its system are then in no defined state (discard
+  /// them). Not calling it changes nothing: the event sequence is the same with or without.
+  std::function<void()> poll;
 };
 
 struct edmd_statistics {
@@ -303,7 +308,9 @@ class edmd {
     schedule_thermostat();
     schedule_rebuild();
     const long collisions_end = stop.collisions == LONG_MAX ? LONG_MAX : before.collisions + stop.collisions;
+    unsigned polls = 0;
     for (;;) {
+      if (stop.poll && (++polls & 0xffffu) == 0) stop.poll();
       const index_type i = m_cal.top();
       const S t_ev = m_cal.top_time();
       const S t_special = std::min({t_end, m_t_thermo, m_t_rebuild});

@@ -6,6 +6,8 @@
 /// too; the swaps relax the diameter assignment, which EDMD alone never changes, and EDMD moves
 /// particles collectively at the cost of one collision instead of many rejected trials.
 
+#include <functional>
+
 #include "edmd.hpp"
 #include "swap_mc.hpp"
 
@@ -16,6 +18,7 @@ struct hybrid_parameters {
   long mc_sweeps = 1;      ///< swap-MC sweeps per cycle
   edmd_parameters md;      ///< default: Andersen rate 0.1, so the whole is canonical
   swap_mc_parameters mc;
+  std::function<void()> poll;  ///< when set: in every EDMD segment (edmd_stop::poll) and after every cycle
   hybrid_parameters() { md.andersen_rate = 0.1; }
 };
 
@@ -62,6 +65,7 @@ class hybrid {
         m_md.load();
         edmd_stop stop;
         stop.time = m_p.md_time;
+        stop.poll = m_p.poll;
         const auto r = m_md.run(stop);
         out.md_status = r.status;
         const auto& s = r.run;
@@ -81,6 +85,7 @@ class hybrid {
         out.mc.add(m_mc.run(m_p.mc_sweeps));
       }
       ++out.cycles;
+      if (m_p.poll) m_p.poll();
       observe(c);
     }
     return out;

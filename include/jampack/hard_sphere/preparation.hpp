@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -41,6 +42,7 @@ struct random_start_parameters {
   double growth_rate = 1e-2;      ///< LS growth rate g up to phi (per unit time at T = 1); fast LS
                                   ///< jams near phi ~ 0.64 (3D), so this is fine up to ~0.58
   long max_attempts_per_particle = 100000;
+  std::function<void()> poll;  ///< when set: during the growth (edmd_stop::poll)
 };
 
 /// N = diameters.size() non-overlapping spheres with these diameters (permuted: particles come
@@ -120,6 +122,7 @@ hard_sphere_system<Dim, S> random_hard_spheres(const std::vector<S>& diameters, 
     edmd<Dim, S> md(sys, ep);
     edmd_stop stop;
     stop.packing_fraction = phi;
+    stop.poll = p.poll;
     const auto res = md.run(stop);
     if (res.status != edmd_status::packing_fraction_reached)
       detail::throw_invalid("Lubachevsky-Stillinger growth to phi ", phi, " stopped: ", to_string(res.status));
@@ -143,6 +146,7 @@ struct compression_goal {
   double growth_rate = 1e-3;        ///< LS rate g (dD/dt = g D at the start)
   long max_collisions = 2000000000;  ///< budget; reaching it is a failure
   double rescale_every = 20;        ///< velocity rescaling to T, collisions per particle
+  std::function<void()> poll;       ///< when set: during the compression (edmd_stop::poll)
 };
 
 struct compression_result {
@@ -178,6 +182,7 @@ compression_result compress_hard_spheres(hard_sphere_system<Dim, S>& sys, const 
     stop.packing_fraction = goal.packing_fraction;
     stop.reduced_pressure = goal.reduced_pressure;
     stop.collisions = goal.max_collisions;
+    stop.poll = goal.poll;
     r = md.run(stop);
   }
   sys.scale_lengths(size_before / std::accumulate(sys.diameters().begin(), sys.diameters().end(), S(0)));
@@ -196,6 +201,7 @@ struct bd_thermal_parameters {
   double target_pressure = 1000;  ///< beta P / rho where the thermal compression stops
   double growth_rate = 1e-3;
   long max_collisions = 2000000000;
+  std::function<void()> poll;  ///< when set: during the compression (edmd_stop::poll)
 };
 
 /// Methods (i): MC (local moves, fixed step after adaptation) at the system's density, then LS
@@ -214,6 +220,7 @@ compression_result prepare_bd_thermal(hard_sphere_system<Dim, S>& sys, const bd_
   g.reduced_pressure = p.target_pressure;
   g.growth_rate = p.growth_rate;
   g.max_collisions = p.max_collisions;
+  g.poll = p.poll;
   return compress_hard_spheres(sys, g, seed + 1);
 }
 
@@ -226,6 +233,7 @@ struct pd_swap_parameters {
   long cycles = 400;              ///< hybrid cycles at phi_g, measured in two halves
   long max_collisions = 2000000000;  ///< budget of each compression
   hybrid_parameters hybrid;       ///< its two seeds are replaced by ones drawn from the call's seed
+  std::function<void()> poll;     ///< when set: in every compression and hybrid cycle (edmd_stop::poll)
   /// Per cycle 0.1 time units of EDMD and 50 swap sweeps: near phi = 0.62 the two cost about
   /// the same (~6 M swap trials and ~0.6 M collisions per CPU second), where the hybrid's own
   /// default of 1 time unit and 1 sweep spends ~99% of its time in EDMD (docs/hard_spheres.md).
@@ -267,6 +275,7 @@ pd_swap_result prepare_pd_swap(hard_sphere_system<Dim, S>& sys, double phi_g, co
     g.reduced_pressure = p.stall_pressure;
     g.growth_rate = p.growth_rate;
     g.max_collisions = p.max_collisions;
+    g.poll = p.poll;
     const auto c = compress_hard_spheres(sys, g, s);
     out.compression.status = c.status;
     out.compression.packing_fraction = c.packing_fraction;
@@ -280,6 +289,7 @@ pd_swap_result prepare_pd_swap(hard_sphere_system<Dim, S>& sys, double phi_g, co
   hybrid_parameters hp = p.hybrid;
   hp.md.seed = seed + 0x51ed;
   hp.mc.seed = seed + 0x5a4b;
+  hp.poll = p.poll;
   hybrid<Dim, S> h(sys, hp);
   for (long k = 1; p.ladder_step > 0 && double(sys.packing_fraction()) < phi_g * (1 - 1e-12); ++k) {
     h.mc().load();
