@@ -54,8 +54,7 @@ inline void check_hs_options(const po::variables_map& vm) {
     require<int>(vm, "dim", [](int d) { return d == 2 || d == 3; }, "choose 2 or 3");
     require_name(vm, "sizes", [](const std::string& s) { return s == "mono" || s == "bd" || s == "pd"; }, "mono, bd or pd");
   }
-  require_name(vm, "method", [](const std::string& m) { return m == "mc" || m == "swap" || m == "edmd" || m == "hybrid"; },
-               "mc, swap, edmd or hybrid");
+  require_name(vm, "method", jampack::is_hard_sphere_method_name, jampack::hard_sphere_method_names);
   const auto method = jampack::hard_sphere_method_from(vm["method"].as<std::string>());
   require<double>(vm, "p-swap", [](double p) { return p >= 0 && p <= 1; }, "it must lie in [0, 1]");
   require<double>(vm, "andersen-rate", [](double r) { return r >= 0 && std::isfinite(r); }, "it must be finite and >= 0");

@@ -308,9 +308,10 @@ class edmd {
     schedule_thermostat();
     schedule_rebuild();
     const long collisions_end = stop.collisions == LONG_MAX ? LONG_MAX : before.collisions + stop.collisions;
+    const bool polling = static_cast<bool>(stop.poll);
     unsigned polls = 0;
     for (;;) {
-      if (stop.poll && (++polls & 0xffffu) == 0) stop.poll();
+      if (polling && (++polls & 0xffffu) == 0) stop.poll();
       const index_type i = m_cal.top();
       const S t_ev = m_cal.top_time();
       const S t_special = std::min({t_end, m_t_thermo, m_t_rebuild});

@@ -20,12 +20,15 @@ namespace jampack {
 
 enum class hard_sphere_method { mc, swap, edmd, hybrid };
 
+inline constexpr const char* hard_sphere_method_names = "mc, swap, edmd or hybrid";
+inline bool is_hard_sphere_method_name(const std::string& s) { return s == "mc" || s == "swap" || s == "edmd" || s == "hybrid"; }
+
 inline hard_sphere_method hard_sphere_method_from(const std::string& s) {
   if (s == "mc") return hard_sphere_method::mc;
   if (s == "swap") return hard_sphere_method::swap;
   if (s == "edmd") return hard_sphere_method::edmd;
   if (s == "hybrid") return hard_sphere_method::hybrid;
-  detail::throw_invalid("method is '", s, "'; choose mc, swap, edmd or hybrid");
+  detail::throw_invalid("method is '", s, "'; choose ", hard_sphere_method_names);
 }
 
 struct sampling_parameters {
