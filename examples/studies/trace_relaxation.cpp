@@ -21,7 +21,7 @@ int trace(const tools::po::variables_map& vm) {
   auto record = read_configuration<S>(vm["input"].as<std::string>());
   return jampack::with_record_scene<Dim, S, Pot>(record, S(0.1), [&](auto scene) -> int {
     auto x = positions_of<Dim>(record);
-    scene.check(x);
+    scene.check_distinct(x);  // also refuses coincident particles
     affine_shear(scene.box(), x, S(vm["dgamma"].as<double>()));
     std::ofstream out(vm["csv"].as<std::string>());
     out.precision(17);

@@ -12,7 +12,7 @@ int measure(const std::string& input) {
   const auto record = read_configuration<S>(input);
   return with_record_scene<Dim, S, Pot>(record, S(0.1), [&](auto scene) -> int {
     const auto x = positions_of<Dim>(record);
-    scene.check(x);
+    scene.check_distinct(x);  // also refuses coincident particles
     positions_t<Dim, S> f;
     const auto e = scene.evaluate(x, f);
     const S v = scene.box().volume();

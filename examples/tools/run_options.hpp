@@ -188,7 +188,7 @@ template <int Dim, class S, class Pot, class Body>
 int with_start_scene(const po::variables_map& vm, const jampack::configuration_record<S>& record, Body&& body) {
   return jampack::with_record_scene<Dim, S, Pot>(record, S(vm["skin"].as<double>()), [&](auto scene) -> int {
     auto x = jampack::positions_of<Dim>(record);
-    scene.check(x);
+    scene.check_distinct(x);  // also refuses coincident particles
     if (vm.count("ftol")) check_reachable_tolerance(vm["ftol"].as<double>(), scene, x);
     return body(scene, x);
   });

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 #include "boundary/concepts.hpp"
@@ -101,8 +102,23 @@ class scene {
   void check_box() const {
     const scalar_type reach = max_range() + scalar_type(m_neighbors.skin());
     if (!(m_box.min_width() > 2 * reach))
-      detail::throw_invalid("box width ", m_box.min_width(), " is not larger than twice the interaction range plus skin (",
-                            reach, "): use more particles or a larger box");
+      detail::throw_invalid("box width ", m_box.min_width(), " is not larger than 2 x (interaction range + skin) = ",
+                            2 * reach, " (range ", max_range(), ", skin ", m_neighbors.skin(),
+                            "; the width is the narrowest across the cell, at the largest tilt for a sheared box): "
+                            "use more particles or a larger box");
+  }
+  /// Throws `invalid_input` naming the first pair whose minimum-image separation squared is
+  /// below the scalar's smallest normal number (coincident particles): its force has no
+  /// direction, and 1/r would turn every sum into NaN. One pass over the neighbor list; the
+  /// programs call it on every configuration they read, after `check`.
+  void check_distinct(const positions_type& x) {
+    check(x);
+    for_each_interacting_pair(x, [](index_type i, index_type j, const vector_type&, scalar_type r2, scalar_type) {
+      using std::sqrt;
+      if (r2 < std::numeric_limits<scalar_type>::min())
+        detail::throw_invalid("particles ", i, " and ", j, " coincide (separation ", sqrt(r2),
+                              "): the force between them has no direction; move one of them");
+    });
   }
 
   /// Calls visit(i, j, d, r2, D_ij) for every pair within its interaction range, d = r_i - r_j

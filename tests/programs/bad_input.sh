@@ -42,5 +42,9 @@ expect_fail "no 'atoms' count" - "$M" --input garbage.data
 
 # a box too small for the interaction range: 4 particles at phi 0.5
 "$G" --N 4 --phi 0.5 --output tiny.data > /dev/null
-expect_fail "box width .* is not larger than twice the interaction range" - "$M" --input tiny.data
+expect_fail "box width .* is not larger than 2 x \\(interaction range \\+ skin\\) = " - "$M" --input tiny.data
+# two particles at one point: the force between them has no direction (it would be NaN)
+awk '/^2 [12] / && !done { $5 = x5; $6 = x6; $7 = x7; done = 1 } /^1 [12] / && !one { x5 = $5; x6 = $6; x7 = $7; one = 1 } { print }' good.data > coincident.data
+expect_fail "particles [0-9]+ and [0-9]+ coincide \\(separation 0\\)" - "$M" --input coincident.data
+expect_fail "particles [0-9]+ and [0-9]+ coincide" out.data "$BIN/jampack-shear" --input coincident.data --gamma-max 0 --output out.data
 finish

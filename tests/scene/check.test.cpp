@@ -53,7 +53,7 @@ void check_width_limit(S skin, S limit_length) {
     const auto x = random_positions(s.box(), n, 2);
     if (too_small) {
       CHECK_THROWS_WITH_AS(s.check(x), doctest::Contains("box width"), invalid_input);
-      CHECK_THROWS_WITH_AS(s.energy(x), doctest::Contains("not larger than twice the interaction range plus skin"),
+      CHECK_THROWS_WITH_AS(s.energy(x), doctest::Contains("not larger than 2 x (interaction range + skin)"),
                            invalid_input);
       CHECK_THROWS_AS(s.for_each_interacting_pair(x, [](auto...) {}), invalid_input);
     } else {
