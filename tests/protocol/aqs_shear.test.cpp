@@ -278,3 +278,31 @@ TEST_CASE("a cyclic amplitude that is not a whole number of strain steps is refu
     }
   }
 }
+
+// not quad: 100 AQS relaxations of N = 64, a minute in software arithmetic
+TEST_CASE_TEMPLATE("a long AQS path keeps positions within the cell and the force floor of its scalar", S, JT_SCALARS_NOT_QUAD) {
+  // the premise: positions sheared affinely to gamma = 400 without wrapping carry the rounding of
+  // |x| ~ 400 L, and that floor sits above the scalar's tolerance
+  {
+    auto p = relaxed_packing<S>(64, 3);
+    affine_shear(p.scene.box(), p.x, S(400));
+    const auto drifted = relax(p.scene, p.x, fire{}, max_force_below{force_tolerance<S>()});
+    REQUIRE(p.x.cwiseAbs().maxCoeff() > 300 * p.scene.box().lengths()[0]);
+    CHECK_FALSE(drifted.relaxation.converged());
+    wrap_into_box(p.scene.box(), p.x);  // the same configuration, positions of order L
+    CHECK(relax(p.scene, p.x, fire{}, max_force_below{force_tolerance<S>()}).relaxation.converged());
+  }
+  // aqs_shear wraps at every flip of the reduced tilt (half-integer strains): 5 strain units in
+  // steps of 0.05, every step converged, every coordinate within two box lengths of the origin
+  auto p = relaxed_packing<S>(64, 3);
+  aqs_parameters ap;
+  ap.dgamma = 0.05;
+  ap.gamma_max = 5;
+  S widest = 0;
+  const auto out = aqs_shear(p.scene, p.x, fire{}, max_force_below{force_tolerance<S>()}, ap, constant_volume{},
+                             [&](const auto&, auto&, auto& y) { widest = std::max(widest, S(y.cwiseAbs().maxCoeff())); });
+  CHECK(out.status == minimize_status::converged);
+  CHECK(out.steps == 100);
+  CHECK(widest <= 2 * p.scene.box().lengths()[0]);
+  CHECK(out.max_force <= S(force_tolerance<S>()));
+}

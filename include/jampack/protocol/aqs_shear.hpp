@@ -27,6 +27,20 @@ struct shear_arguments : relaxation_arguments<Scene, M, Conv, E> {
   static_assert(ShearableBoundary<typename Scene::boundary_type>,
                 "AQS needs a boundary that can shear: use lees_edwards_box<Dim, Scalar>, not periodic_box");
 };
+
+/// Positions follow the unreduced shear, x -> x + gamma z, so over a long path they drift to
+/// |x| ~ gamma L and their rounding (an ulp of gamma L) sets the force floor: in double, N =
+/// 128 at phi 0.66 stalls at max |f| = 1.3e-14 by gamma = 18 (docs/stability.md). Where the
+/// reduced tilt has just flipped by L_x (once per unit of strain), every particle is wrapped
+/// into the primary cell: the same configuration to round-off, positions of order L again. The
+/// neighbor list sees particles jump by a period and rebuilds. Paths that never reach a
+/// half-integer strain (the paper's) are untouched, bit for bit.
+template <class Box, class X>
+void wrap_at_tilt_flip(const Box& box, X& x, typename Box::scalar_type tilt_before, typename Box::scalar_type dgamma) {
+  using std::abs;
+  const auto expected = tilt_before + dgamma * box.lengths()[Box::gradient_axis];
+  if (abs(box.tilt() - expected) > box.lengths()[0] / 2) wrap_into_box(box, x);
+}
 }  // namespace detail
 
 /// One AQS step as observers see it: the strain reached, the relaxation's result, and the
@@ -43,7 +57,10 @@ template <class Scene, class M, class Conv, class E = constant_volume>
                                                                            typename Scene::scalar_type gamma,
                                                                            const E& ensemble = {}) {
   detail::shear_arguments<Scene, M, Conv, E>::check();
-  affine_shear(scene.box(), x, gamma - scene.box().strain());
+  const auto tilt_before = scene.box().tilt();
+  const auto step = gamma - scene.box().strain();
+  affine_shear(scene.box(), x, step);
+  detail::wrap_at_tilt_flip(scene.box(), x, tilt_before, step);
   return relax(scene, x, minimizer, conv, ensemble);
 }
 
