@@ -13,6 +13,7 @@
 #include "jam_options.hpp"
 #include "jam_sample.hpp"
 #include "mpi_job.hpp"
+#include "search_progress.hpp"
 
 namespace {
 
@@ -37,10 +38,13 @@ tools::sample_result<Dim, S> run_sample(const tools::po::variables_map& vm, int 
   const auto conv = tools::convergence_from(vm);
   const auto trajectory = tools::trajectory_from(vm, k, vm["samples"].as<int>());
   long minimization = 0;  // the trajectory's step: minimizations of the search and the annealing
+  const bool quiet = vm["quiet"].as<bool>();
+  tools::progress_line progress;  // a line every 5 s between minimizations
   tools::with_start_scene<Dim, S, Pot>(vm, record, [&](auto& scene, auto& x) {
     return tools::with_minimizer(vm, [&](auto& minimizer) {
       auto save = [&](jampack::checkpoint& cp) { tools::save_sample(cp, out, scene, x); };
-      auto hook = [&](const auto&) {
+      auto hook = [&](const auto& state) {
+        if (!quiet) progress.maybe([&](double t) { tools::print_search_progress(stderr, k, t, state); });
         if (trajectory) trajectory->offer(scene, x, ++minimization);
         checkpoint.step(save);
       };
