@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact_time_scale.hpp"
 #include "driver.hpp"
 
 namespace jampack {
@@ -27,6 +28,11 @@ struct fire_parameters {
   double max_step = 0;
   long max_iterations = 1000000;
   long stall_window = 200000;  ///< iterations without a 1% fall of the max force (or a fall of the value beyond its rounding) before `stalled`
+  /// Scale dt and dt_max by the contacts' time unit (detail::contact_time_scale: 1 for
+  /// harmonic; up to 1000 for soft Hertzian or power-law contacts near jamming), measured at
+  /// the start, at every restart and every `rescale_every` iterations.
+  bool contact_time_scale = true;
+  int rescale_every = 256;
 };
 
 /// FIRE with velocity-Verlet MD steps (unit masses): after each MD step, with P = F . v,
@@ -48,7 +54,8 @@ class fire : public stepping_minimizer<fire> {
     using S = typename O::scalar_type;
     stepper(const fire_parameters& p, O& obj)
         : m_p(p), m_v(flat_vector_t<S>::Zero(obj.state().size())), m_f_old(m_v.size()), m_step(m_v.size()),
-          m_dt(S(p.dt)), m_alpha(S(p.alpha_start)) {}
+          m_scale(p.contact_time_scale ? detail::contact_time_scale(obj) : S(1)), m_dt(S(p.dt) * m_scale),
+          m_alpha(S(p.alpha_start)) {}
 
     /// Mixing and the velocity-Verlet move x += dt v + dt^2/2 F in one pass, the evaluation,
     /// the second half kick v += dt/2 (F_old + F), then FIRE's adaptation of dt and alpha.
@@ -92,7 +99,7 @@ class fire : public stepping_minimizer<fire> {
         m_keep_v = 1 - m_alpha;
         m_add_f = ff > 0 ? m_alpha * sqrt(vv / ff) : S(0);
         if (m_n_pos > m_p.n_min) {
-          m_dt = std::min(m_dt * S(m_p.f_inc), S(m_p.dt_max));
+          m_dt = std::min(m_dt * S(m_p.f_inc), S(m_p.dt_max) * m_scale);
           m_alpha *= S(m_p.f_alpha);
         }
         ++m_n_pos;
@@ -103,12 +110,25 @@ class fire : public stepping_minimizer<fire> {
         m_alpha = S(m_p.alpha_start);
         m_n_pos = 0;
       }
+      if constexpr (detail::ObjectiveWithScene<O>) rescale(obj, p <= 0);
       return step_outcome::moved;
     }
 
    private:
+    /// The contacts' time unit again at a restart and every rescale_every iterations: contacts
+    /// that stiffen as the minimization compresses them shorten the step before it goes unstable.
+    void rescale(O& obj, bool restarted) {
+      if (!m_p.contact_time_scale) return;
+      if (!restarted && ++m_since_rescale < m_p.rescale_every) return;
+      m_since_rescale = 0;
+      m_scale = detail::contact_time_scale(obj);
+      m_dt = std::min(m_dt, S(m_p.dt_max) * m_scale);
+    }
+
     fire_parameters m_p;
     flat_vector_t<S> m_v, m_f_old, m_step;
+    S m_scale;
+    int m_since_rescale = 0;
     S m_dt, m_alpha;
     S m_keep_v = 1, m_add_f = 0;  // mixing v <- keep_v v + add_f F, applied with the next move
     int m_n_pos = 0;
