@@ -204,3 +204,19 @@ TEST_CASE("the jamming search rejects bad parameters and starts naming the value
   CHECK(r.minimizations > 1);
   CHECK(std::string(to_string(r.status)) == "no_bracket");
 }
+
+TEST_CASE("the search's energy thresholds mean one overlap whatever the potential's exponent") {
+  // harmonic: the SI's numbers themselves, bit for bit
+  CHECK(detail::energy_at_harmonic_overlap(harmonic<double>{}, 1e-16) == 1e-16);
+  CHECK(detail::energy_at_harmonic_overlap(power_law<double>{1.0, 2.0}, 1e-6) == 1e-6);
+  // a harmonic contact holds 1e-16 at delta = sqrt(2e-16); a Hertzian one there holds (2/5) delta^(5/2)
+  const double delta = std::sqrt(2e-16);
+  CHECK(detail::energy_at_harmonic_overlap(hertzian<double>{}, 1e-16) == doctest::Approx(0.4 * std::pow(delta, 2.5)).epsilon(1e-12));
+  CHECK(detail::energy_at_harmonic_overlap(half_integer_power_law<double, 7>{}, 1e-6) ==
+        doctest::Approx(std::pow(std::sqrt(2e-6), 3.5) / 3.5).epsilon(1e-12));
+  // epsilon scales the energy, not the overlap: epsilon = 3 gives the overlap of (1e-6 / 3) at epsilon = 1
+  hertzian<double> stiff;
+  stiff.epsilon = 3;
+  CHECK(detail::energy_at_harmonic_overlap(stiff, 1e-6) ==
+        doctest::Approx(3 * 0.4 * std::pow(std::sqrt(2e-6 / 3), 2.5)).epsilon(1e-12));
+}

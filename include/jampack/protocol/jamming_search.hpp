@@ -18,12 +18,20 @@
 
 namespace jampack {
 
+/// The energies are the SI's thresholds for harmonic contacts. For a potential of another
+/// exponent alpha the search compares E/N with (epsilon / alpha) (2 E_h / epsilon)^(alpha / 2)
+/// (detail::energy_at_harmonic_overlap), the energy of a contact at the overlap where a
+/// harmonic one holds E_h, applied to E/N as if per contact: one criterion in overlaps whatever
+/// the potential (to a factor (Z/2)^(1 - alpha/2), 0.76 for Hertz at Z = 6). At the harmonic
+/// energies a Hertzian search (N = 500) counted as jammed only at 40x the overlap, and its
+/// final compression ran on to phi_J + 0.013, from where the final decompression's 1e-6 steps
+/// take 13,000 minimizations (docs/stability.md).
 struct jamming_parameters {
   double dphi_start = 5e-4;          ///< first compression step
   double dphi_min = 1e-6;            ///< bisection ends once the step is below this
-  double jammed_energy = 1e-16;      ///< jammed when E/N > this after minimization
+  double jammed_energy = 1e-16;      ///< jammed when E/N > this after minimization (harmonic; see above)
   double final_compress_step = 1e-5; ///< final cycle: compress in these steps ...
-  double final_compress_energy = 1e-6;  ///< ... until E/N > this,
+  double final_compress_energy = 1e-6;  ///< ... until E/N > this (harmonic; see above),
   double final_decompress_step = 1e-6;  ///< then decompress in these steps until unjammed
   bool final_cycle = true;
   double phi_max = 0.95;             ///< no bracket if compression passes this unjammed
@@ -90,6 +98,20 @@ void summarize(const jamming_result<S>& r, const std::string& prefix, Emit&& emi
 
 namespace detail {
 
+/// The energy per contact at the overlap where a harmonic contact holds e_harmonic:
+/// delta = sqrt(2 e / epsilon), V = (epsilon / alpha) delta^alpha. e itself for alpha = 2 (and
+/// for potentials without an exponent).
+template <class Pot>
+double energy_at_harmonic_overlap(const Pot& pot, double e_harmonic) {
+  if constexpr (requires { pot.exponent(); pot.epsilon; }) {
+    const double alpha = double(pot.exponent()), eps = double(pot.epsilon);
+    if (alpha == 2) return e_harmonic;
+    return eps / alpha * std::pow(2 * e_harmonic / eps, alpha / 2);
+  } else {
+    return e_harmonic;
+  }
+}
+
 inline void check_jamming(const jamming_parameters& p) {
   auto positive = [](double v, const char* what) {
     if (!(v > 0) || !std::isfinite(v)) throw_invalid(what, " is ", v, "; it must be finite and > 0");
@@ -141,6 +163,8 @@ template <class Scene, class M, class Conv, class Hook = null_observer>
   auto& st = state;
   auto& out = st.result;
   const S n = S(particle_count(x));
+  const S jammed_energy = S(detail::energy_at_harmonic_overlap(scene.potential(), p.jammed_energy));
+  const S compress_energy = S(detail::energy_at_harmonic_overlap(scene.potential(), p.final_compress_energy));
   // relax at phi and classify; false when the budget is spent
   auto relax_at = [&](S target, bool& jammed, S threshold) -> bool {
     if (out.minimizations >= p.max_minimizations) return false;
@@ -169,7 +193,7 @@ template <class Scene, class M, class Conv, class Hook = null_observer>
   if (st.phase == jamming_phase::start) {
     st.phi = packing_fraction(scene, x);
     if (!(st.phi < S(p.phi_max))) detail::throw_invalid("start packing fraction ", st.phi, " is not below phi_max ", p.phi_max);
-    if (!relax_at(st.phi, st.jammed, S(p.jammed_energy))) return stop(), out;
+    if (!relax_at(st.phi, st.jammed, jammed_energy)) return stop(), out;
     st.dphi = S(p.dphi_start);
     st.phase = jamming_phase::bisect;
   }
@@ -192,7 +216,7 @@ template <class Scene, class M, class Conv, class Hook = null_observer>
       const S next = st.jammed ? st.phi - st.dphi : st.phi + st.dphi;
       if (next >= S(p.phi_max) || next <= S(p.phi_min)) { stop(); break; }
       const bool was = st.jammed;
-      if (!relax_at(next, st.jammed, S(p.jammed_energy))) { stop(); break; }
+      if (!relax_at(next, st.jammed, jammed_energy)) { stop(); break; }
       if (st.jammed != was) {
         st.bracketed = true;
         st.dphi /= 2;
@@ -200,13 +224,13 @@ template <class Scene, class M, class Conv, class Hook = null_observer>
     } else if (st.phase == jamming_phase::compress) {
       const S next = st.phi + S(p.final_compress_step);
       if (next >= S(p.phi_max)) { stop(); break; }
-      if (!relax_at(next, st.jammed, S(p.final_compress_energy))) { stop(); break; }
+      if (!relax_at(next, st.jammed, compress_energy)) { stop(); break; }
       if (st.jammed) st.phase = jamming_phase::decompress;  // then decompress finely until unjammed
     } else {
       const S next = st.phi - S(p.final_decompress_step);
       if (next <= S(p.phi_min)) { stop(); break; }
       const S before = st.phi;
-      if (!relax_at(next, st.jammed, S(p.jammed_energy))) { stop(); break; }
+      if (!relax_at(next, st.jammed, jammed_energy)) { stop(); break; }
       if (st.jammed) out.phi_jammed = st.phi; else out.phi_jammed = before;
       if (!st.jammed) {
         out.phi_unjammed = st.phi;
