@@ -104,3 +104,16 @@ TEST_CASE_TEMPLATE("a Hertzian packing just above jamming reaches the same minim
   CHECK(5 * on.relaxation.force_evaluations <= off.relaxation.force_evaluations);
   CHECK(abs(on.observed.energy - off.observed.energy) <= S(1e-6) * off.observed.energy);
 }
+
+TEST_CASE_TEMPLATE("the enthalpy objective shows FIRE the same contacts as the energy objective", S, JT_SCALARS_NOT_QUAD) {
+  auto p = random_bd_packing<S>(64, S(0.66), 7);
+  auto hs = as_hertzian(p.scene);
+  REQUIRE(relax(hs, p.x, fire{}, max_force_below{force_tolerance<S>()}).relaxation.converged());
+  auto y = p.x;
+  auto hy = hs;
+  energy_objective e(hs, p.x);
+  enthalpy_objective h(hy, y, S(1e-3));
+  h.evaluate();  // at the start: q = (x, 0), the box unchanged
+  CHECK(detail::contact_time_scale(h) == detail::contact_time_scale(e));
+  CHECK(detail::contact_time_scale(h) > S(1));  // relaxed, soft contacts: a longer time step
+}

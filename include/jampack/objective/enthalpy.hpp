@@ -92,6 +92,10 @@ class enthalpy_objective {
     using std::abs;
     return abs(m_pressure - m_target) / m_target;
   }
+  /// The scene and the positions of the last evaluation (in the box it left): what FIRE's
+  /// contact time scale reads (minimize/contact_time_scale.hpp).
+  Scene& scene() noexcept { return m_scene; }
+  positions_type& positions() noexcept { return m_x; }
   /// dH/d ln V = V (P* - P) at the last evaluation.
   scalar_type volume_derivative() const noexcept { return m_scene.box().volume() * (m_target - m_pressure); }
   /// Rounding error of H: that of U plus eps P* V (detail::pair_sum_rounding).
