@@ -97,7 +97,7 @@ tools::sample_result<Dim, S> run_sample(const tools::po::variables_map& vm, int 
         tools::write_output(tools::sample_file(vm, "output", k), scene, x);
       return 0;
     });
-  });
+  }, /*random_start=*/!vm.count("input") && !thermal);
   return out;
 }
 

@@ -168,9 +168,9 @@ inline int start_dimension(const po::variables_map& vm) {
 /// (observables/force_floor.hpp): the run could only end stalled. The message names the floor,
 /// what makes it, and the longer scalar that would reach the tolerance.
 template <class Scene, class X>
-void check_reachable_tolerance(double ftol, Scene& scene, const X& x) {
+void check_reachable_tolerance(double ftol, Scene& scene, const X& x, bool overlapping_start = false) {
   using S = typename Scene::scalar_type;
-  const auto f = jampack::force_floor(scene, x);
+  const auto f = overlapping_start ? jampack::force_floor_of_overlapping_start(scene, x) : jampack::force_floor(scene, x);
   if (!(ftol < double(f.floor))) return;
   const double ld_floor = double(f.floor) * double(std::numeric_limits<long double>::epsilon() / std::numeric_limits<S>::epsilon());
   std::ostringstream why;  // six digits: the figures a user types back
@@ -183,13 +183,17 @@ void check_reachable_tolerance(double ftol, Scene& scene, const X& x) {
 }
 
 /// Calls body(scene, x) with the fastest scene for the record (two size classes where the
-/// diameters allow, scene/from_record.hpp), its positions, checked.
+/// diameters allow, scene/from_record.hpp), its positions, checked. `random_start`: the record is
+/// a random start (overlapping everywhere), so a harmonic tolerance check needs no pair pass and
+/// a tolerance below the floor is refused at once, at any N, before the neighbor list is built.
 template <int Dim, class S, class Pot, class Body>
-int with_start_scene(const po::variables_map& vm, const jampack::configuration_record<S>& record, Body&& body) {
+int with_start_scene(const po::variables_map& vm, const jampack::configuration_record<S>& record, Body&& body,
+                     bool random_start = false) {
   return jampack::with_record_scene<Dim, S, Pot>(record, S(vm["skin"].as<double>()), [&](auto scene) -> int {
     auto x = jampack::positions_of<Dim>(record);
+    scene.check(x);
+    if (vm.count("ftol")) check_reachable_tolerance(vm["ftol"].as<double>(), scene, x, random_start);
     scene.check_distinct(x);  // also refuses coincident particles
-    if (vm.count("ftol")) check_reachable_tolerance(vm["ftol"].as<double>(), scene, x);
     return body(scene, x);
   });
 }

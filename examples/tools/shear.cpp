@@ -121,7 +121,7 @@ shear_run<Dim, S> run_shear(const tools::po::variables_map& vm, const Ensemble& 
       if (vm.count("output") && !interrupted) tools::write_output(file("output"), scene, x);
       return 0;
     });
-  });
+  }, /*random_start=*/!vm.count("input") && !vm.count("inputs"));
   return run;
 }
 

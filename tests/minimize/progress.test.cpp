@@ -106,3 +106,20 @@ TEST_CASE_TEMPLATE("the force floor estimate is the lowest max force FIRE reache
   CHECK(ratio > 0.1);
   CHECK(ratio < 2.0);
 }
+
+TEST_CASE_TEMPLATE("a random start's harmonic force floor needs no pair pass and equals the pass's estimate", S, double,
+                   long double) {
+  // the overlapping start of the programs: some pair of the two smallest particles touches, so
+  // epsilon / D_min^2 is the stiffest contact, as the pass over the pairs finds
+  auto p = random_bd_packing<S>(512, S(0.66), 9);
+  const auto pass = force_floor(p.scene, p.x);
+  const auto bound = force_floor_of_overlapping_start(p.scene, p.x);
+  CHECK(bound.stiffness == pass.stiffness);
+  CHECK(bound.box_ulp == pass.box_ulp);
+  CHECK(bound.floor == pass.floor);
+  // Hertzian stiffness depends on the overlaps: the pass itself
+  scene hz(hertzian<S>{}, p.scene.dispersity(), p.scene.box(), verlet_list<3, S>(S(0.1)));
+  const auto h = force_floor_of_overlapping_start(hz, p.x);
+  CHECK(h.floor == force_floor(hz, p.x).floor);
+  CHECK(h.stiffness < S(1.5));
+}

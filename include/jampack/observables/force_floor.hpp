@@ -60,4 +60,28 @@ force_floor_estimate<typename Scene::scalar_type> force_floor(Scene& scene, cons
   return out;
 }
 
+/// The same floor without a pass over the pairs, for a start that overlaps everywhere (a random
+/// start) and a potential of constant stiffness epsilon / D^2 (exponent 2: harmonic): k_max =
+/// epsilon / D_min^2, the stiffest pair the sizes allow, equal to `force_floor`'s where two of
+/// the smallest particles touch and an upper bound otherwise (polydisperse: by (D_pair / D_min)^2
+/// at most). It costs nothing at any N, where `force_floor` builds the neighbor list (0.9 s at
+/// N = 1e6). Other potentials get `force_floor(scene, x)` itself.
+template <class Scene>
+force_floor_estimate<typename Scene::scalar_type> force_floor_of_overlapping_start(Scene& scene,
+                                                                                 const typename Scene::positions_type& x) {
+  using S = typename Scene::scalar_type;
+  const auto& pot = scene.potential();
+  if constexpr (requires { pot.exponent(); pot.epsilon; }) {
+    if (pot.exponent() == S(2)) {
+      force_floor_estimate<S> out;
+      out.box_ulp = ulp_at(S(scene.box().lengths().maxCoeff()));
+      const S d = scene.dispersity().min_diameter();
+      out.stiffness = S(pot.epsilon) / (d * d);
+      out.floor = S(force_floor_estimate<S>::factor) * out.stiffness * out.box_ulp;
+      return out;
+    }
+  }
+  return force_floor(scene, x);
+}
+
 }  // namespace jampack
