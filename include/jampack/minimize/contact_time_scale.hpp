@@ -5,8 +5,8 @@
 /// epsilon / D^2 does not depend on the overlap. A contact of V ~ delta^alpha with alpha > 2 has
 /// stiffness k = (alpha - 1) epsilon delta^(alpha - 2) / D^2, which vanishes at jamming: a
 /// Hertzian packing at phi_J + 1e-6 has k ~ 1e-3 and a vibrational time ~ 1 / sqrt(k) thirty
-/// times longer, so FIRE at the harmonic time step took 16x more evaluations (78,652 against
-/// 4,884 at N = 128; docs/stability.md). The scale is
+/// times longer, so FIRE at the harmonic time step took 51x more evaluations than with this
+/// scale (78,652 against 1,549 at N = 128; docs/stability.md (d)). The scale is
 ///   s = 1 / sqrt(max_ij k_ij D_ij^2 / epsilon),  clamped to [1/8, 1000],
 /// the harmonic time unit over the stiffest contact's; 1 without contacts, and exactly 1 with no
 /// pass over the pairs for a potential of exponent 2 (harmonic: unchanged to the bit).
