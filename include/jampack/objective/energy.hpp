@@ -19,6 +19,8 @@ class [[nodiscard]] energy_objective {
   using positions_type = typename Scene::positions_type;
   using flat_map = Eigen::Map<flat_vector_t<scalar_type>>;
   using const_flat_map = Eigen::Map<const flat_vector_t<scalar_type>>;
+  /// the state is the positions and nothing else (minimize/newton.hpp needs this)
+  static constexpr bool dof_are_positions = true;
 
   energy_objective(Scene& scene, positions_type& x)
       : m_scene(scene), m_x(x), m_f(Scene::dim, x.cols()) {

@@ -14,6 +14,7 @@ template <Objective Inner, class Callback>
 class traced_objective {
  public:
   using scalar_type = typename Inner::scalar_type;
+  static constexpr bool dof_are_positions = requires { requires Inner::dof_are_positions; };
 
   traced_objective(Inner inner, Callback callback) : m_inner(std::move(inner)), m_callback(std::move(callback)) {}
 
@@ -28,6 +29,17 @@ class traced_objective {
   scalar_type pressure_error() const { return m_inner.pressure_error(); }
   scalar_type value_rounding() const { return m_inner.value_rounding(); }
   long evaluations() const { return m_inner.evaluations(); }
+  /// The wrapped objective's scene and positions, where it has them (minimize/newton.hpp).
+  decltype(auto) scene()
+    requires requires(Inner& i) { i.scene(); }
+  {
+    return m_inner.scene();
+  }
+  decltype(auto) positions()
+    requires requires(Inner& i) { i.positions(); }
+  {
+    return m_inner.positions();
+  }
   /// The wrapped objective, to inspect (its positions, its own counts).
   const Inner& inner() const noexcept { return m_inner; }
 
