@@ -7,9 +7,10 @@
 // and prints both with their relative difference.
 //
 //   linear-response --input relaxed.data --minimizer fire --ftol 1e-14 --dgamma 1e-7 [--precision long-double]
+//   linear-response --input relaxed.data --minimizer newton --ftol 1e-28 --precision quad  (Newton: minutes, not hours)
 
 #include "cli.hpp"
-#include "run_options.hpp"
+#include "newton_option.hpp"
 
 #include <jampack/observables/linear_response.hpp>
 
@@ -36,7 +37,7 @@ int respond(const tools::po::variables_map& vm) {
   const auto record = read_configuration<S>(vm["input"].as<std::string>());
   return tools::with_start_scene<Dim, S, Pot>(vm, record, [&](auto& scene, auto& x) {
     const auto conv = tools::convergence_from(vm);
-    return tools::with_minimizer(vm, [&](auto& minimizer) {
+    return tools::with_minimizer_or_newton(vm, [&](auto& minimizer) {
       const auto start = relax(scene, x, minimizer, conv);
       const auto t0 = std::chrono::steady_clock::now();
       const auto lr = shear_modulus(scene, x);
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
         ("potential", tools::po::value<std::string>()->default_value("harmonic"), "harmonic | hertzian")
         ("precision", tools::po::value<std::string>()->default_value("double"), tools::precision_choices)
         ("skin", tools::po::value<double>()->default_value(0.1), "Verlet-list skin");
-    tools::add_minimizer_options(desc);
+    tools::add_minimizer_options(desc, tools::minimizer_or_newton_help);
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "linear-response: G from the Hessian against the AQS slope")) return 0;
     tools::require<double>(vm, "dgamma", [](double h) { return h > 0; }, "it must be > 0");

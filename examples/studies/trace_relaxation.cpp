@@ -2,12 +2,14 @@
 // for the accuracy report (docs/accuracy.md). Reads a relaxed packing, applies one affine AQS
 // step (or none), and relaxes it with the chosen minimizer and scalar, recording the max force
 // component after every evaluation. A tolerance below the round-off floor (default 1e-30) shows
-// where each scalar type stalls.
+// where each scalar type stalls. `--minimizer newton` polishes instead (minimize/newton.hpp):
+// Newton-Raphson with the Hessian factorized in double, for a packing already relaxed in a lower
+// scalar (docs/stability.md, the polish route).
 //
 //   trace-relaxation --input relaxed.data --dgamma 1e-4 --minimizer cg --precision long-double --csv t.csv
 
 #include "cli.hpp"
-#include "run_options.hpp"
+#include "newton_option.hpp"
 
 #include <chrono>
 #include <fstream>
@@ -27,7 +29,7 @@ int trace(const tools::po::variables_map& vm) {
     out.precision(17);
     out << "minimizer,precision,evaluation,wall_s,max_force,value\n";
     const auto conv = tools::convergence_from(vm);
-    return tools::with_minimizer(vm, [&](auto& minimizer) {
+    const auto run = [&](auto& minimizer) -> int {
       const auto t0 = std::chrono::steady_clock::now();
       long k = 0;
       auto obj = traced(energy_objective(scene, x), [&](const auto& inner, S value) {
@@ -42,9 +44,11 @@ int trace(const tools::po::variables_map& vm) {
       tools::summary("status", to_string(r.status));
       tools::summary("force_evals", r.force_evaluations);
       tools::summary("max_force", r.max_force);
+      tools::summary("fallbacks", r.fallbacks);
       tools::summary("wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       return 0;
-    });
+    };
+    return tools::with_minimizer_or_newton(vm, run);
   });
 }
 
@@ -59,7 +63,7 @@ int main(int argc, char** argv) {
         ("potential", tools::po::value<std::string>()->default_value("harmonic"), "harmonic | hertzian")
         ("precision", tools::po::value<std::string>()->default_value("double"), tools::precision_choices)
         ("csv", tools::po::value<std::string>()->required(), "trace output");
-    tools::add_minimizer_options(desc);
+    tools::add_minimizer_options(desc, tools::minimizer_or_newton_help);
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "trace-relaxation: residual against time")) return 0;
     const int dim = jampack::configuration_dimension(vm["input"].as<std::string>());

@@ -45,9 +45,10 @@ inline std::unique_ptr<jampack::trajectory_writer> trajectory_from(const po::var
                                                       vm["every"].as<long>());
 }
 
-inline void add_minimizer_options(po::options_description& desc) {
+inline void add_minimizer_options(po::options_description& desc,
+                                  const char* minimizer_help = "fire (recommended) | fire2 | cg (continued by FIRE where it stalls: fallbacks in the summary)") {
   desc.add_options()
-      ("minimizer", po::value<std::string>()->default_value("fire"), "fire (recommended) | fire2 | cg (continued by FIRE where it stalls: fallbacks in the summary)")
+      ("minimizer", po::value<std::string>()->default_value("fire"), minimizer_help)
       ("ftol", po::value<double>()->default_value(1e-14), "force tolerance")
       ("criterion", po::value<std::string>()->default_value("max-force"),
        "max-force (every component below ftol: the paper's CG) | balanced (more than 99.5% of "
