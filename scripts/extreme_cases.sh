@@ -27,7 +27,6 @@ for c in $CASES; do
     3) for pt in double:1e-14 long-double:1e-17 quad:1e-28; do
          p=${pt%%:*} t=${pt##*:}
          for pot in harmonic hertzian; do
-           [ $pot = hertzian ] && [ $p = quad ] && continue  # the programs take quad for harmonic only
            "$BIN/jampack-shear" --N 500 --phi 0.95 --seed 1 --gamma-max 0 --potential $pot --precision $p --ftol $t --quiet \
              > "$OUT/phi095_${pot}_$p.txt" 2>&1
            echo "phi 0.95 $pot $p: $(grep -E '^(status|max_force|force_evals|pressure|Z_NR|wall_s):' "$OUT/phi095_${pot}_$p.txt" | tr '\n' ' ')"

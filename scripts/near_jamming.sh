@@ -38,7 +38,6 @@ pressures() {
 }
 for pot in $POTENTIALS; do
   for prec in $PRECISIONS; do
-    [ "$pot" != harmonic ] && [ "$prec" = quad ] && continue  # the programs take quad for harmonic only
     prev="$start"
     for P in $(pressures); do
       tag="${pot}_${prec}_P$P"

@@ -131,9 +131,13 @@ void summary(const std::string& key, const T& value) {
 }
 
 /// The scalars --precision offers. Quad (a build with JAMPACK_QUAD) runs the harmonic potential
-/// only: each potential in quad adds two more instantiations of a program's whole body (2D, 3D)
-/// in software arithmetic, the slowest part of the programs' build.
-#ifdef JAMPACK_HAS_QUAD
+/// only, except in the programs built with JAMPACK_QUAD_EVERY_POTENTIAL (jampack-shear and
+/// jampack-measure, the near-jamming route of docs/stability.md): each potential in quad adds
+/// two more instantiations of a program's whole body (2D, 3D) in software arithmetic, the
+/// slowest part of the programs' build.
+#if defined(JAMPACK_HAS_QUAD) && defined(JAMPACK_QUAD_EVERY_POTENTIAL)
+inline constexpr const char* precision_choices = "double | long-double | quad";
+#elif defined(JAMPACK_HAS_QUAD)
 inline constexpr const char* precision_choices = "double | long-double | quad (quad: harmonic only)";
 #else
 inline constexpr const char* precision_choices = "double | long-double (quad: a build with JAMPACK_QUAD)";
@@ -163,6 +167,9 @@ int dispatch(int dim, const std::string& precision, const std::string& potential
     if (precision == "long-double") return by_potential.template operator()<Dim, long double>();
 #ifdef JAMPACK_HAS_QUAD
     if (precision == "quad") {
+#ifdef JAMPACK_QUAD_EVERY_POTENTIAL
+      return by_potential.template operator()<Dim, jampack::quad>();
+#endif
       if (potential != "harmonic")
         jampack::detail::throw_invalid("--potential is '", potential, "'; --precision quad runs the harmonic potential only");
       return body.template operator()<Dim, jampack::quad, jampack::harmonic<jampack::quad>>();

@@ -28,16 +28,22 @@ for key in pressure energy stress_xz; do
     "$(awk -v a="$(value_of $key m.txt)" -v b="$(value_of $key ml.txt)" 'BEGIN { d = (a - b) / (b < 0 ? -b : b); print d < 0 ? -d : d }')" "v < 1e-11"
 done
 
-# quad (a build with JAMPACK_QUAD): the same observables as long double, to long double's round-off;
-# quad runs the harmonic potential only and says so for another
-if "$BIN/jampack-measure" --help | grep -q "quad (quad: harmonic only)"; then
+# quad (a build with JAMPACK_QUAD): the same observables as long double, to long double's
+# round-off, for harmonic and Hertzian (jampack-measure takes quad with every potential); a
+# program that takes quad for harmonic only says so for another
+if "$BIN/jampack-measure" --help | grep -q "long-double | quad"; then
   "$BIN/jampack-measure" --input p.data --precision quad > mq.txt || { echo "measure quad failed"; exit 1; }
   [ "$(value_of precision mq.txt)" = quad ] && echo "ok: quad" || { echo "FAIL: quad precision line"; failures=$((failures + 1)); }
   for key in pressure energy stress_xz; do
     check "$key long double vs quad (relative)" \
       "$(awk -v a="$(value_of $key ml.txt)" -v b="$(value_of $key mq.txt)" 'BEGIN { d = (a - b) / (b < 0 ? -b : b); print d < 0 ? -d : d }')" "v < 1e-15"
   done
-  expect_fail "harmonic potential only" - "$BIN/jampack-measure" --input p.data --precision quad --potential hertzian
+  "$BIN/jampack-measure" --input p.data --precision quad --potential hertzian > hq.txt || { echo "measure Hertzian quad failed"; exit 1; }
+  for key in pressure energy stress_xz; do
+    check "Hertzian $key long double vs quad (relative)" \
+      "$(awk -v a="$(value_of $key mh.txt)" -v b="$(value_of $key hq.txt)" 'BEGIN { d = (a - b) / (b < 0 ? -b : b); print d < 0 ? -d : d }')" "v < 1e-15"
+  done
+  expect_fail "harmonic potential only" - "$BIN/trace-relaxation" --input p.data --precision quad --potential hertzian --csv t.csv
 fi
 
 # 2D polydisperse, extended XYZ
