@@ -22,5 +22,6 @@ target_include_directories(bench-write-packing PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_compile_options(bench-write-packing PRIVATE ${JAMPACK_WARNINGS} ${JAMPACK_BENCH_FLAGS})
 add_dependencies(benchmarks bench-write-packing)
 jampack_add_benchmark(bench_aqs protocol/bench_aqs.cpp)
+jampack_add_benchmark(bench_newton protocol/bench_newton.cpp)
 jampack_add_benchmark(bench_jamming protocol/bench_jamming.cpp)
 jampack_add_benchmark(bench_edmd hard_sphere/bench_edmd.cpp)

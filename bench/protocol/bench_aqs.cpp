@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 #include <jampack/jampack.hpp>
+#include <jampack/minimize/newton.hpp>
 
 namespace {
 
@@ -24,6 +25,12 @@ relaxed_packing make_packing(index_type n) {
   return {std::move(s), std::move(p.x)};
 }
 
+/// Newton-Raphson (Hessian factorized in double), continued by FIRE where it stalls: at
+/// constant volume only (Newton does not polish enthalpies).
+struct newton_then_fire : fallback_minimizer<newton, fire> {
+  newton_then_fire() : fallback_minimizer<newton, fire>(newton{}, fire{}) {}
+};
+
 template <class Minimizer, class Ensemble>
 void run_steps(benchmark::State& state, const Ensemble& ensemble, bool pressure) {
   const auto n = static_cast<index_type>(state.range(0));
@@ -31,7 +38,7 @@ void run_steps(benchmark::State& state, const Ensemble& ensemble, bool pressure)
   Minimizer m;
   const auto conv = all_of{max_force_below{1e-14}, pressure_within{pressure ? 1e-4 : 1e300}};
   if (pressure) relax(pk.scene, pk.x, m, conv, ensemble);
-  long evals = 0, steps = 0, failed = 0;
+  long evals = 0, steps = 0, failed = 0, fallbacks = 0;
   double worst = 0;
   for (auto _ : state) {
     const double target = pk.scene.box().strain() + 1e-4;
@@ -39,12 +46,14 @@ void run_steps(benchmark::State& state, const Ensemble& ensemble, bool pressure)
     evals += rec.relaxation.force_evaluations;
     worst = std::max(worst, double(rec.relaxation.max_force));
     failed += rec.relaxation.converged() ? 0 : 1;
+    fallbacks += rec.relaxation.fallbacks;
     ++steps;
   }
   state.counters["evals_per_step"] = double(evals) / double(steps);
   state.counters["us_per_eval"] = benchmark::Counter(double(evals) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["max_force"] = worst;
   state.counters["failed_steps"] = double(failed);
+  state.counters["fallbacks"] = double(fallbacks);
 }
 
 template <class Minimizer>
@@ -59,6 +68,7 @@ void BM_aqs_step_constant_pressure(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_volume, conjugate_gradient)->Arg(2000)->Iterations(100)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_volume, fire)->Arg(2000)->Iterations(100)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_volume, fire2)->Arg(2000)->Iterations(100)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_aqs_step_constant_volume, newton_then_fire)->Arg(2000)->Iterations(100)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_pressure, conjugate_gradient)->Arg(2000)->Iterations(50)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_pressure, fire)->Arg(2000)->Iterations(50)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_pressure, fire2)->Arg(2000)->Iterations(50)->Unit(benchmark::kMillisecond);
