@@ -112,8 +112,45 @@ TEST_CASE_TEMPLATE("the enthalpy objective shows FIRE the same contacts as the e
   auto y = p.x;
   auto hy = hs;
   energy_objective e(hs, p.x);
-  enthalpy_objective h(hy, y, S(1e-3));
+  // a target pressure far below the packing's: its contacts are stiffer than the target's
+  enthalpy_objective h(hy, y, S(1e-8));
   h.evaluate();  // at the start: q = (x, 0), the box unchanged
   CHECK(detail::contact_time_scale(h) == detail::contact_time_scale(e));
   CHECK(detail::contact_time_scale(h) > S(1));  // relaxed, soft contacts: a longer time step
+}
+
+TEST_CASE_TEMPLATE("FIRE compresses a barely touching 2D Hertzian packing to P = 1e-4 and lands where CG does", S,
+                   JT_SCALARS_NOT_QUAD) {
+  // 64 BD disks relaxed apart at phi = 0.80 (unjammed), then one pair brought to an overlap of
+  // 1e-12: its Hertzian stiffness (~1e-6) alone gives FIRE a time scale of 816 (dt = 41),
+  // under which the box's first steps at P* = 1e-4 crushed and then blew it up (the near-jamming
+  // run in 2D ended at phi = 1e-12, non_finite). CG has no time step: the independent route.
+  using hz2 = scene<hertzian<S>, bidisperse<S>, lees_edwards_box<2, S>, verlet_list<2, S>>;
+  auto p = random_bd_packing<S, 2>(64, S(0.80), 9);
+  REQUIRE(relax(p.scene, p.x, fire{}, max_force_below{1e-14}).relaxation.converged());
+  index_type j = 1;  // the nearest neighbour of particle 0
+  const auto sep = [&](index_type k) { return p.scene.box().minimum_image((p.x.col(k) - p.x.col(0)).eval()); };
+  for (index_type k = 2; k < 64; ++k)
+    if (sep(k).norm() / p.scene.dispersity().pair_diameter(0, k) < sep(j).norm() / p.scene.dispersity().pair_diameter(0, j))
+      j = k;
+  const vector_t<2, S> d = sep(j);
+  p.x.col(j) = p.x.col(0) + d / d.norm() * p.scene.dispersity().pair_diameter(0, j) * (1 - S(1e-12));
+  hz2 a(hertzian<S>{}, p.scene.dispersity(), p.scene.box(), verlet_list<2, S>(S(0.1)));
+  hz2 b = a;
+  auto xa = p.x, xb = p.x;
+  {
+    energy_objective e(a, xa);
+    REQUIRE(detail::contact_time_scale(e) > S(500));  // the case: one contact, barely (816: dt = 41)
+  }
+  const double ftol = force_tolerance<S>();
+  const auto conv = all_of{max_force_below{ftol}, pressure_within{1e-9}};
+  const auto by_fire = relax(a, xa, fire{}, conv, constant_pressure<S>{S(1e-4)});
+  const auto by_cg = relax(b, xb, with_fallback(conjugate_gradient{}, fire{}), conv, constant_pressure<S>{S(1e-4)});
+  CHECK(by_fire.relaxation.converged());
+  CHECK(by_cg.relaxation.converged());
+  CAPTURE(by_fire.observed.phi);
+  CAPTURE(by_cg.observed.phi);
+  CHECK(abs(by_fire.observed.phi - by_cg.observed.phi) <= S(1e-3));
+  CHECK(by_fire.observed.phi > S(0.80));
+  CHECK(by_fire.observed.phi < S(0.90));
 }

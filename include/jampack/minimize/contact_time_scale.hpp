@@ -10,9 +10,19 @@
 ///   s = 1 / sqrt(max_ij k_ij D_ij^2 / epsilon),  clamped to [1/8, 1000],
 /// the harmonic time unit over the stiffest contact's; 1 without contacts, and exactly 1 with no
 /// pass over the pairs for a potential of exponent 2 (harmonic: unchanged to the bit).
+///
+/// At constant pressure P* (an objective with a target_pressure()) the contacts stiffen as the
+/// box reaches P*, and the box itself moves under the force (P - P*) V whatever the contacts'
+/// stiffness: a scale taken from the start's near-zero overlaps alone (s = 1000 at a harmonic
+/// phi_J packing read as Hertzian, dt = 50) let FIRE's first steps crush the box and blow it up
+/// to phi = 1e-12 (2D, N = 128, P* = 1e-4; docs/stability.md (d) case 1). So k is taken at least
+/// at the overlap delta* whose contact force over D^(d-1) is P*, f = epsilon delta^(alpha-1) / D:
+///   k* D^2 / epsilon = (alpha - 1) (P* D^d / epsilon)^((alpha - 2) / (alpha - 1)),
+/// with D the largest diameter (1e-3 at P* = 1e-4 for Hertzian, s = 8: dt = 0.4).
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "../potential/concepts.hpp"
 
@@ -24,6 +34,17 @@ concept ObjectiveWithScene = requires(O& o) {
   o.scene();
   o.positions();
 };
+
+/// k* D^2 / epsilon of a contact whose force over D^(d-1) is the objective's target pressure
+/// (see the file comment).
+template <class O, class P>
+typename O::scalar_type stiffness_at_pressure(O& obj, const P& pot) {
+  using S = typename O::scalar_type;
+  using std::pow;
+  const S d = obj.scene().dispersity().max_diameter(), alpha = S(pot.exponent());
+  const S load = S(obj.target_pressure()) * pow(d, S(std::remove_cvref_t<decltype(obj.scene())>::dim)) / S(pot.epsilon);
+  return (alpha - 1) * pow(load, (alpha - 2) / (alpha - 1));
+}
 
 template <class O>
 typename O::scalar_type contact_time_scale(O& obj) {
@@ -40,6 +61,7 @@ typename O::scalar_type contact_time_scale(O& obj) {
         k_max = std::max(k_max, S(pot.stiffness(sqrt(r2), d) * d * d));
       });
       k_max /= S(pot.epsilon);
+      if constexpr (requires { obj.target_pressure(); }) k_max = std::max(k_max, stiffness_at_pressure(obj, pot));
       if (!(k_max > 0)) return S(1);
       using std::sqrt;
       return std::clamp(S(1) / sqrt(k_max), S(0.125), S(1000));

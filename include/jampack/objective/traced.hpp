@@ -40,6 +40,12 @@ class traced_objective {
   {
     return m_inner.positions();
   }
+  /// The wrapped objective's target pressure, where it has one (minimize/contact_time_scale.hpp).
+  auto target_pressure() const
+    requires requires(const Inner& i) { i.target_pressure(); }
+  {
+    return m_inner.target_pressure();
+  }
   /// The wrapped objective, to inspect (its positions, its own counts).
   const Inner& inner() const noexcept { return m_inner; }
 
