@@ -23,7 +23,8 @@ def main(path):
         f = l.split()
         groups.setdefault((f[0], f[1]), []).append(f)
     print(header.lstrip("# ") + "\n")
-    print("| potential | scalar | lowest P converged | N_c - (3 (N - N_r) - 2) at P = 1e-4, 1e-5, ... | "
+    dim = 2 if header.lstrip("# ").startswith("2D") else 3
+    print(f"| potential | scalar | lowest P converged | N_c - ({dim} (N - N_r) - {dim - 1}) at P = 1e-4, 1e-5, ... | "
           "exponent a of P ~ (phi - phi_J)^a (expected) | a per decade | evaluations in all | "
           "where it stops |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")

@@ -9,7 +9,7 @@
 # floor is refused by the program before any work: that is where the scalar stops.
 #
 #   scripts/near_jamming.sh [build dir] [output dir]
-#   N=128 SEED=1 P_MIN=1e-12 FTOL_FACTOR=1e-6 POTENTIALS="harmonic hertzian" PRECISIONS="double long-double quad"
+#   N=128 SEED=1 DIM=3 P_MIN=1e-12 FTOL_FACTOR=1e-6 POTENTIALS="harmonic hertzian" PRECISIONS="double long-double quad"
 #
 # Prints one row per pressure: potential precision P status phi max_force N_c isostatic N_r
 # force_evals wall_s; then scripts/analyze_near_jamming.py reads them (rows.txt) for the
@@ -19,18 +19,20 @@ BIN=${1:-build}/bin
 OUT=${2:-out/near_jamming}
 N=${N:-128}
 SEED=${SEED:-1}
+DIM=${DIM:-3}
 P_MIN=${P_MIN:-1e-12}
 FTOL_FACTOR=${FTOL_FACTOR:-1e-6}
 POTENTIALS=${POTENTIALS:-harmonic hertzian}
 PRECISIONS=${PRECISIONS:-double long-double quad}
 mkdir -p "$OUT"
 start="$OUT/start_N${N}_s${SEED}.data"
+[ "$DIM" = 3 ] || start="$OUT/start_${DIM}d_N${N}_s${SEED}.data"
 if [ ! -f "$start" ]; then
-  "$BIN/jampack-jam" --N "$N" --seed "$SEED" --quiet --output "$start" > "$OUT/start.txt" || { cat "$OUT/start.txt"; exit 1; }
+  "$BIN/jampack-jam" --dim "$DIM" --N "$N" --seed "$SEED" --quiet --output "$start" > "$OUT/start.txt" || { cat "$OUT/start.txt"; exit 1; }
 fi
 phij=$(sed -n 's/^phi_J_mean: //p' "$OUT/start.txt")
 rows="$OUT/rows.txt"
-echo "# N $N seed $SEED phi_J $phij (harmonic search, double); ftol = $FTOL_FACTOR P; $(date -u +%F) $(lscpu | sed -n 's/^Model name: *//p' | head -1)" > "$rows"
+echo "# ${DIM}D N $N seed $SEED phi_J $phij (harmonic search, double); ftol = $FTOL_FACTOR P; $(date -u +%F) $(lscpu | sed -n 's/^Model name: *//p' | head -1)" > "$rows"
 echo "potential precision P status phi max_force N_c isostatic N_r force_evals wall_s" >> "$rows"
 value() { sed -n "s/^$1: //p" "$2" | head -n 1; }
 pressures() {
@@ -53,7 +55,7 @@ for pot in $POTENTIALS; do
       "$BIN/jampack-measure" --input "$OUT/$tag.data" --potential "$pot" --precision "$prec" > "$OUT/$tag.measure.txt"
       nr=$(value rattlers "$OUT/$tag.measure.txt")
       znr=$(value Z_NR "$OUT/$tag.measure.txt")
-      read -r nc iso < <(python3 -c "n = $N - $nr; print(round($znr * n / 2), 3 * n - 2)")
+      read -r nc iso < <(python3 -c "n = $N - $nr; print(round($znr * n / 2), $DIM * n - $DIM + 1)")
       echo "$pot $prec $P $(value status "$OUT/$tag.txt") $(value phi "$OUT/$tag.txt") $(value max_force "$OUT/$tag.txt") $nc $iso $nr $(value force_evals "$OUT/$tag.txt") $(value wall_s "$OUT/$tag.txt")" >> "$rows"
       tail -n 1 "$rows"
       [ $rc -eq 0 ] || break
