@@ -68,7 +68,7 @@ void BM_aqs_step_constant_pressure(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_volume, conjugate_gradient)->Arg(2000)->Iterations(100)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_volume, fire)->Arg(2000)->Iterations(100)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_volume, fire2)->Arg(2000)->Iterations(100)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_aqs_step_constant_volume, newton_then_fire)->Arg(2000)->Iterations(100)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_aqs_step_constant_volume, newton_then_fire)->Arg(2000)->Iterations(10)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_pressure, conjugate_gradient)->Arg(2000)->Iterations(50)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_pressure, fire)->Arg(2000)->Iterations(50)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_aqs_step_constant_pressure, fire2)->Arg(2000)->Iterations(50)->Unit(benchmark::kMillisecond);

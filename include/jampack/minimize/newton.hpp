@@ -12,9 +12,10 @@
 /// minimum (max |f| ~ 1e-14) reaches a quad floor (1e-28) in two or three evaluations where FIRE
 /// in quad takes thousands.
 ///
-/// The shift mu = relative_shift x mean |H_ii| (raised x100 while the factorization has a
-/// non-positive pivot) keeps the zero modes (translations, rattlers' free directions) solvable:
-/// the force has no component along them, so they are not moved. The factorization is kept
+/// The shift mu = relative_shift x mean |H_ii| (raised x100, at most twice, while the
+/// factorization has a non-positive pivot; beyond that the state is not near a minimum and
+/// Newton ends `stalled`) keeps the zero modes (translations, rattlers' free directions)
+/// solvable: the force has no component along them, so they are not moved. The factorization is kept
 /// while steps cut the residual by at least `keep_below`; a weaker step refactorizes at the new
 /// point (contacts opened or closed). A step that does not lower the residual is undone; with a
 /// fresh factorization it ends `stalled`, as does a freshly factorized step that does not halve
@@ -24,6 +25,9 @@
 /// Newton needs the positions and the scene behind the objective (energy_objective, or traced
 /// around it): it polishes at fixed volume. It converges only near a minimum: from a random
 /// start, relax with FIRE first, or continue a stalled Newton with FIRE (minimize/fallback.hpp).
+/// It is no AQS minimizer as it stands: after an affine step of 1e-4 on the N = 2000 packing of
+/// docs/stability.md the Hessian is not positive definite at any small shift, and one
+/// factorization (0.7 s) costs nine FIRE-relaxed AQS steps (80 ms each).
 ///
 /// \code
 ///   relax(scene, x, jampack::fire{}, jampack::max_force_below{1e-14});        // double, SIMD
@@ -53,7 +57,7 @@ concept PositionObjective = Objective<O> && O::dof_are_positions && requires(O& 
 struct newton_parameters {
   long max_iterations = 100;     ///< Newton steps
   double relative_shift = 1e-12;  ///< mu / mean |H_ii|
-  int max_shift_raises = 8;       ///< x100 each, while the shifted Hessian is not positive definite
+  int max_shift_raises = 2;       ///< x100 each, while the shifted Hessian is not positive definite
   double keep_below = 1e-3;       ///< keep the factorization while a step cuts max |f| below this factor
   double stall_above = 0.5;       ///< `stalled` after a freshly factorized step that leaves more than this factor
   double max_step = 0.1;          ///< largest displacement component of one step (diameters; 0: no cap)
