@@ -79,8 +79,16 @@ tools::sample_result<Dim, S> run_sample(const tools::po::variables_map& vm, int 
       }
       if (out.stage == sample_stage::eos && vm.count("eos-to") && out.status == "converged") {  // not resumable inside
         const S phi_start = packing_fraction(scene, x);
+        const S phi_to = S(vm["eos-to"].as<double>());
+        const double dphi = vm["eos-step"].as<double>();
+        const long steps = phi_to > phi_start ? long(std::ceil(double((phi_to - phi_start) / S(dphi)) - 1e-9)) : 0;
+        long evaluations = 0;
+        auto report = [&](const auto& rec, const auto&, const auto&) {
+          evaluations += rec.relaxation.force_evaluations;
+          if (!quiet) progress.maybe([&](double t) { tools::print_eos_progress(stderr, k, t, rec, steps, evaluations); });
+        };
         std::ostringstream rows;
-        for (const auto& r : isotropic_compression(scene, x, minimizer, conv, S(vm["eos-to"].as<double>()), vm["eos-step"].as<double>())) {
+        for (const auto& r : isotropic_compression(scene, x, minimizer, conv, phi_to, dphi, report)) {
           out.force_evals += r.relaxation.force_evaluations;
           write_eos_csv_row(rows, k, r, phi_start);
           if (!r.relaxation.converged()) out.status = "eos_not_converged";

@@ -1,5 +1,6 @@
 #pragma once
-// A progress line between the minimizations of a jamming search or a mechanical annealing:
+// A progress line between the minimizations of a jamming search, a mechanical annealing or the
+// isotropic compression of the equation of state:
 // where the search stands (phi, the last classification, the step, the bracket, the counts),
 // so that a search whose minimizations are each too short for the minimizer's own progress
 // line still says what it is doing every few seconds (a Hertzian search near phi_J, say).
@@ -44,6 +45,16 @@ void print_search_progress(std::FILE* out, int sample, double t, const jampack::
       break;
     default: print_search_progress(out, sample, t, s.search);
   }
+}
+
+/// The EOS stage: compression step k of `steps`, where it stands (phi, P, Z_NR), what it has cost.
+template <class Record>
+void print_eos_progress(std::FILE* out, int sample, double t, const Record& r, long steps, long evaluations) {
+  std::fprintf(out,
+               "[jampack-jam sample %d %.0fs] equation of state: step %ld of %ld at phi %.6f, P %.4e, Z_NR %.3f, max|f| %.2e (%s), "
+               "%ld force evaluations\n",
+               sample, t, long(r.step), steps, double(r.observed.phi), double(r.observed.pressure), double(r.observed.contacts.z_nr),
+               double(r.relaxation.max_force), jampack::to_string(r.relaxation.status), evaluations);
 }
 
 }  // namespace tools
