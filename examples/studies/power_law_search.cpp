@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace {
 
@@ -55,6 +56,22 @@ int search(const tools::po::variables_map& vm) {
   tools::summary("eos_force_evals", eos_evals);
   tools::summary("pressure_at_eos_end", p_end);
   tools::summary("wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  // A converged minimization may keep overlaps whose force, delta^(alpha - 1), is below ftol; the
+  // jammed threshold (E/N > 1e-16 at harmonic overlaps) means overlaps of sqrt(2e-16) = 1.4e-8.
+  // For alpha > 3 at ftol 1e-14 the first exceeds the second: the tolerance, not the threshold,
+  // decides "jammed" (docs/stability.md (d), case 2). Said, never silent.
+  const double overlap_left = std::pow(ftol, 1 / (alpha - 1));
+  const double overlap_jammed = std::sqrt(2 * jamming_parameters{}.jammed_energy);
+  const bool resolved = overlap_left < overlap_jammed;
+  tools::summary("overlap_left_by_ftol", overlap_left);
+  tools::summary("overlap_of_jammed_threshold", overlap_jammed);
+  tools::summary("jammed_threshold_resolved", resolved);
+  if (!resolved)
+    std::fprintf(stderr,
+                 "power-law-search: at alpha %g, --ftol %g lets a converged minimization keep overlaps up to %.2e, above "
+                 "the %.2e that the jammed threshold means: the tolerance decides what counts as jammed and phi_J may be "
+                 "low; --ftol below %.2e resolves it (docs/stability.md (d), case 2)\n",
+                 alpha, ftol, overlap_left, overlap_jammed, std::pow(overlap_jammed, alpha - 1));
   const bool ok = quench.relaxation.converged() && r.status == jamming_status::converged && eos_failed == 0;
   tools::summary("status", ok ? "converged" : "failed");
   return ok ? 0 : 1;
