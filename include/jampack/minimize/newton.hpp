@@ -128,7 +128,6 @@ class newton : public stepping_minimizer<newton> {
         m_ldlt.factorize(h + mu * id);
         if (m_ldlt.info() == Eigen::Success && (m_ldlt.vectorD().array() > 0).all()) {
           m_current = m_fresh = true;
-          ++m_factorizations;
           return true;
         }
       }
@@ -140,7 +139,6 @@ class newton : public stepping_minimizer<newton> {
     S m_residual;
     bool m_current = false;  ///< the factorization may serve the next step
     bool m_fresh = false;    ///< the factorization was made at the current state
-    long m_factorizations = 0;
   };
 
   template <Objective O>
