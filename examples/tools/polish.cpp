@@ -32,11 +32,7 @@ template <int Dim, class S, class Pot>
 int polish(const tools::po::variables_map& vm) {
   const auto record = read_configuration<S>(vm["input"].as<std::string>());
   const double ftol = vm.count("ftol") ? vm["ftol"].as<double>() : default_tolerance<S>();
-  return with_record_scene<Dim, S, Pot>(record, S(vm["skin"].as<double>()), [&](auto scene) -> int {
-    auto x = positions_of<Dim>(record);
-    scene.check(x);
-    tools::check_reachable_tolerance(ftol, scene, x, false);
-    scene.check_distinct(x);  // also refuses coincident particles
+  return tools::with_start_scene<Dim, S, Pot>(vm, record, [&](auto& scene, auto& x) -> int {
     positions_t<Dim, S> f0;
     (void)scene.evaluate(x, f0);
     const S max_force_start = f0.cwiseAbs().maxCoeff();
@@ -69,7 +65,7 @@ int polish(const tools::po::variables_map& vm) {
     }
     if (vm.count("output")) tools::write_output(vm["output"].as<std::string>(), scene, x);
     return tools::exit_ok;
-  });
+  }, /*random_start=*/false, ftol);
 }
 
 #ifdef JAMPACK_HAS_QUAD

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -187,13 +188,15 @@ void check_reachable_tolerance(double ftol, Scene& scene, const X& x, bool overl
 /// diameters allow, scene/from_record.hpp), its positions, checked. `random_start`: the record is
 /// a random start (overlapping everywhere), so a harmonic tolerance check needs no pair pass and
 /// a tolerance below the floor is refused at once, at any N, before the neighbor list is built.
+/// `ftol`: the tolerance to check against the floor (none: --ftol, where given).
 template <int Dim, class S, class Pot, class Body>
 int with_start_scene(const po::variables_map& vm, const jampack::configuration_record<S>& record, Body&& body,
-                     bool random_start = false) {
+                     bool random_start = false, std::optional<double> ftol = std::nullopt) {
+  if (!ftol && vm.count("ftol")) ftol = vm["ftol"].as<double>();
   return jampack::with_record_scene<Dim, S, Pot>(record, S(vm["skin"].as<double>()), [&](auto scene) -> int {
     auto x = jampack::positions_of<Dim>(record);
     scene.check(x);
-    if (vm.count("ftol")) check_reachable_tolerance(vm["ftol"].as<double>(), scene, x, random_start);
+    if (ftol) check_reachable_tolerance(*ftol, scene, x, random_start);
     scene.check_distinct(x);  // also refuses coincident particles
     return body(scene, x);
   });
