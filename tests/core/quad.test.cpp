@@ -75,7 +75,7 @@ TEST_CASE("quad prints with 36 significant digits and reads back to the same 128
 }
 
 TEST_CASE("a quad in a checkpoint reads back to the same 128 bits") {
-  for (const quad v : {quad(1) / 3, -quad(2) / 7, std::numeric_limits<quad>::min(), std::numeric_limits<quad>::max()}) {
+  for (const quad& v : {quad(1) / 3, -quad(2) / 7, std::numeric_limits<quad>::min(), std::numeric_limits<quad>::max()}) {
     const std::string text = jampack::detail::exact_text(v);
     CAPTURE(text);
     quad back;
