@@ -169,10 +169,11 @@ int dispatch(int dim, const std::string& precision, const std::string& potential
     if (precision == "quad") {
 #ifdef JAMPACK_QUAD_EVERY_POTENTIAL
       return by_potential.template operator()<Dim, jampack::quad>();
-#endif
+#else
       if (potential != "harmonic")
         jampack::detail::throw_invalid("--potential is '", potential, "'; --precision quad runs the harmonic potential only");
       return body.template operator()<Dim, jampack::quad, jampack::harmonic<jampack::quad>>();
+#endif
     }
 #endif
     jampack::detail::throw_invalid("--precision is '", precision, "'; choose ", precision_choices);
