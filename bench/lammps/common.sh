@@ -1,27 +1,35 @@
 # Shared by bench/lammps/run.sh and compare_aqs.sh (source it): the tabulated harmonic pair and
 # the head of every LAMMPS input on a jampack BD packing.
 
-# write_harmonic_table <file>: V(r) = (1/2)(1 - r/D)^2 and -dV/dr = (1 - r/D)/D (0 beyond D) on
-# 20000 points of [1e-3 D, D (1 + 4e-15)] for the three BD pairs (LAMMPS has no harmonic/cut style
-# in Debian's build; `pair_style table spline` interpolates the tabulated quadratic to ~1e-14).
-# The table ends a few ulps beyond D, and the pair cutoff is the table's end (pair_coeff gives no
-# cutoff): LAMMPS aborts with "Pair distance > table outer cutoff" when a pair lies within an ulp
-# or two of the cutoff (its table index rounds up to the last point), and relaxed packings hold
-# such pairs at r = D to the ulp (contacts about to open). Pairs in (D, D (1 + 4e-15)) get V = 0
-# and |f| < 4e-15 / D, below every tolerance used here.
+# write_harmonic_table <file>: V(r) = (1/2)(1 - r/D)^2 and -dV/dr = (1 - r/D)/D on 20000 points
+# of [1e-3 D, D (1 + eps)] for the three BD pairs, eps = $TABLE_EPS (default 4e-14). LAMMPS has no
+# harmonic/cut style in Debian's build; `pair_style table spline` interpolates the tabulated
+# quadratic to ~1e-14. The pair cutoff is the table's end (pair_coeff gives no cutoff), and
+# LAMMPS aborts with "Pair distance > table outer cutoff" when a pair lies within an ulp or two
+# of it (its table index rounds up to the last point). Pairs do gather there: in FIRE runs of
+# compare_aqs.sh at N = 2000 the abort came, within 1-5 strain steps, on a BD 2-2 pair exactly one
+# ulp inside the end, whatever the end (D, D (1 + 4e-15) or D (1 + 4e-14)) and whether the table
+# was 0 past D or continued the quadratic there (as now, so that a pair just past contact is
+# pulled back towards it rather than pushed out). The end is therefore a parameter: eps = 4e-14
+# ran every row but one (FIRE without its half step back), and compare_aqs.sh retries an aborted
+# row once with TABLE_EPS=4e-13, under a name that says so. The potential differs from the
+# harmonic one only in (D, D (1 + eps)): V <= eps^2 / 2 and a pull of at most eps / D (4e-14 is a
+# few times the force tolerance 1e-14, on pairs within 4e-14 D of contact; LAMMPS minimizes its
+# own potential to the tolerance, so the cost per step is unaffected).
 write_harmonic_table() {
-  python3 - "$1" <<'PY'
+  python3 - "$1" "${TABLE_EPS:-4e-14}" <<'PY'
 import sys
 points = 20000
+eps = float(sys.argv[2])
 with open(sys.argv[1], "w") as out:
-    out.write("# harmonic V(r) = (1/2)(1 - r/D)^2 for r < D (jampack bench/lammps/common.sh)\n")
+    out.write("# harmonic V(r) = (1/2)(1 - r/D)^2 for r < D, continued to D (1 + eps) (jampack bench/lammps/common.sh)\n")
     for name, d in (("BD11", 1.0), ("BD12", 1.2), ("BD22", 1.4)):
-        rlo, rhi = 1e-3 * d, d * (1 + 4e-15)
+        rlo, rhi = 1e-3 * d, d * (1 + eps)
         assert rhi > d
         out.write(f"\n{name}\nN {points} R {rlo!r} {rhi!r}\n\n")
         for k in range(points):
             r = rlo + (rhi - rlo) * k / (points - 1)
-            delta = max(0.0, 1.0 - r / d)
+            delta = 1.0 - r / d  # continued past D: see above
             out.write(f"{k + 1} {r!r} {0.5 * delta * delta!r} {delta / d!r}\n")
 PY
 }
