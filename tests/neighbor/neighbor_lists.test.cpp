@@ -68,6 +68,24 @@ std::map<pair_key, typename Scene::vector_type> interacting_pairs(Scene& s, cons
   return out;
 }
 
+/// What a total energy is known to, for comparing two correct loops (the SIMD kernel's ghosts and
+/// rsqrt against all_pairs' nearest images): positions carry an ulp of their magnitude X (the
+/// largest |coordinate| or box length; sheared positions are never wrapped here), so a
+/// separation r_ij is known to about 4 sqrt(Dim) eps X, a pair energy to |f_ij| times that, and
+/// sum_ij |f_ij| <= tr(W) / r_min for central repulsive pairs (tr W = sum_ij f_ij r_ij). Plus the
+/// summation's 64 eps E. For typical overlaps this is ~1e-12 of E; for pairs placed at an overlap
+/// of 1e-12 it is ~1e-3 of E, their energy's true conditioning (docs/performance.md).
+template <class S, int Dim, class Pairs>
+S energy_tolerance(S energy, S virial_trace, const positions_t<Dim, S>& x, S box_length, const Pairs& pairs) {
+  using std::abs, std::max, std::min, std::sqrt;
+  S r_min = std::numeric_limits<S>::infinity();
+  for (const auto& kd : pairs) r_min = min(r_min, S(kd.second.norm()));
+  const S summation = 64 * eps<S>() * energy;
+  if (pairs.empty()) return summation;
+  const S extent = max(box_length, S(x.cwiseAbs().maxCoeff()));
+  return summation + 4 * sqrt(S(Dim)) * eps<S>() * extent * abs(virial_trace) / r_min;
+}
+
 /// Every pair and every separation of `got` equals `want`; the first few differences are shown.
 template <class M>
 void check_same_pairs(const M& want, const M& got, const char* policy) {
@@ -162,7 +180,7 @@ struct bench {
       const auto e = s.evaluate(x, f);
       using std::abs;
       CHECK(e.contacts == e0.contacts);
-      CHECK(abs(e.energy - e0.energy) <= 64 * eps<S>() * e0.energy);
+      CHECK(abs(e.energy - e0.energy) <= energy_tolerance(e0.energy, S(e0.virial.trace()), x, S(brute.box().lengths().maxCoeff()), want));
       CHECK((f - f0).cwiseAbs().maxCoeff() <= 64 * eps<S>() * (1 + f0.cwiseAbs().maxCoeff()));
       CHECK((e.virial - e0.virial).cwiseAbs().maxCoeff() <= 64 * eps<S>() * (1 + e0.virial.trace()));
     };
