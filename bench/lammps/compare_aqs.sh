@@ -92,6 +92,20 @@ run_lammps_input() {
   fi
 }
 
+# end_of_step_loop: the LAMMPS lines that close a step's repeats (`label again`, variable k) and
+# the loop over steps (`label loop`, variable i); "STEP_END" marks a step for summarize_lammps.
+end_of_step_loop() {
+  cat <<'IN'
+next k
+jump SELF again
+label settled
+print "STEP_END"
+variable k delete
+next i
+jump SELF loop
+IN
+}
+
 # lammps_run name min_style extra-commands [pressure]: the start relaxation, then `steps` strain
 # steps. LAMMPS' minimizers can stop short of the tolerance (CG: "quadratic factors are zero",
 # "linesearch alpha is zero"; box/relax: the pressure off its target), and LAMMPS' manual
@@ -121,13 +135,7 @@ label again
 minimize 0 1e-14 1000000 10000000
 print "CHECK \${fm} \${pe}"
 if "$cond" then "jump SELF settled"
-next k
-jump SELF again
-label settled
-print "STEP_END"
-variable k delete
-next i
-jump SELF loop
+$(end_of_step_loop)
 IN
   run_lammps_input "$name" "${FUNCNAME[0]}" "$@"
 }
@@ -172,13 +180,7 @@ change_box all x scale \${sc} y scale \${sc} z scale \${sc} xz final \$(xz*v_sc)
 variable lprev equal \${lv}
 variable pprev equal \${pv}
 variable first equal 0
-next k
-jump SELF again
-label settled
-print "STEP_END"
-variable k delete
-next i
-jump SELF loop
+$(end_of_step_loop)
 IN
   run_lammps_input "$name" "${FUNCNAME[0]}" "$@"
 }
