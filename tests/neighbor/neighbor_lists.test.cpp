@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -68,8 +69,8 @@ std::map<pair_key, typename Scene::vector_type> interacting_pairs(Scene& s, cons
   return out;
 }
 
-/// What a total energy is known to, for comparing two correct loops (the SIMD kernel's ghosts and
-/// rsqrt against all_pairs' nearest images): positions carry an ulp of their magnitude X (the
+/// What a total energy is known to, for comparing two correct loops that round differently (the
+/// SIMD kernel's ghosts and rsqrt against all_pairs' nearest images): positions carry an ulp of their magnitude X (the
 /// largest |coordinate| or box length; sheared positions are never wrapped here), so a
 /// separation r_ij is known to about 4 sqrt(Dim) eps X, a pair energy to |f_ij| times that, and
 /// sum_ij |f_ij| <= tr(W) / r_min for central repulsive pairs (tr W = sum_ij f_ij r_ij). Plus the
@@ -180,7 +181,16 @@ struct bench {
       const auto e = s.evaluate(x, f);
       using std::abs;
       CHECK(e.contacts == e0.contacts);
-      CHECK(abs(e.energy - e0.energy) <= energy_tolerance(e0.energy, S(e0.virial.trace()), x, S(brute.box().lengths().maxCoeff()), want));
+      // The generic loop (and the one-lane packed layout, which computes its bits) rounds as
+      // all_pairs does: the summation's 64 eps E. The SIMD kernel (ghost images, its rsqrt)
+      // rounds otherwise, so it is held to the energy's conditioning (energy_tolerance).
+      using scene_type = std::remove_reference_t<decltype(s)>;
+      const std::string_view loop = scene_type::kernel_name();
+      const S tolerance = loop == "generic" || loop == "scalar"
+                              ? 64 * eps<S>() * e0.energy
+                              : energy_tolerance(e0.energy, S(e0.virial.trace()), x, S(brute.box().lengths().maxCoeff()), want);
+      CAPTURE(loop);
+      CHECK(abs(e.energy - e0.energy) <= tolerance);
       CHECK((f - f0).cwiseAbs().maxCoeff() <= 64 * eps<S>() * (1 + f0.cwiseAbs().maxCoeff()));
       CHECK((e.virial - e0.virial).cwiseAbs().maxCoeff() <= 64 * eps<S>() * (1 + e0.virial.trace()));
     };
