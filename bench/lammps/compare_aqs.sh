@@ -83,7 +83,10 @@ run_lammps_input() {
   fi
   local error
   error=$(grep -m1 '^ERROR' "$work/log.$name" || echo "no ERROR line")
-  printf '%-22s ABORTED after %s steps: %s\n' "$name" "$(( $(grep -c '^STEP_END$' "$work/log.$name") - 1 ))" "$error"
+  local done_steps
+  done_steps=$(( $(grep -c '^STEP_END$' "$work/log.$name") - 1 ))
+  if (( done_steps < 0 )); then done_steps="0 (in the start relaxation)"; else done_steps="$done_steps steps"; fi
+  printf '%-22s ABORTED after %s: %s\n' "$name" "$done_steps" "$error"
   if [[ $error == *"table outer cutoff"* && -z ${table_file:-} ]]; then
     TABLE_EPS=4e-13 write_harmonic_table "$work/harmonic-4e-13.table"
     table_file="$work/harmonic-4e-13.table" "$caller" "$name[table+4e-13]" "${@:2}"
