@@ -84,7 +84,7 @@ run_lammps_input() {
   local error
   error=$(grep -m1 '^ERROR' "$work/log.$name" || echo "no ERROR line")
   local done_steps
-  done_steps=$(( $(grep -c '^STEP_END$' "$work/log.$name") - 1 ))
+  done_steps=$(( $(grep -c '^STEP_END$' "$work/log.$name" || true) - 1 ))
   if (( done_steps < 0 )); then done_steps="0 (in the start relaxation)"; else done_steps="$done_steps steps"; fi
   printf '%-22s ABORTED after %s: %s\n' "$name" "$done_steps" "$error"
   if [[ $error == *"table outer cutoff"* && -z ${table_file:-} ]]; then
