@@ -81,3 +81,17 @@ neighbor 0.1 bin
 neigh_modify delay 0 every 1 check yes
 IN
 }
+
+# provenance <build-dir>: what a timing needs said with it (date, CPU, commit, build flags, load),
+# one line each, for the head of a comparison's output (docs/performance.md). `provenance_end`
+# closes it with the date and load at the end.
+provenance() {
+  local here
+  here=$(dirname "${BASH_SOURCE[0]}")
+  echo "date $(date -u +%FT%TZ)"
+  echo "cpu $(lscpu | sed -n 's/^Model name: *//p') ($(nproc) cores, $(grep -m1 -o -w avx512f /proc/cpuinfo || echo 'no avx512f'))"
+  echo "commit $(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)$(git -C "$here" diff --quiet 2>/dev/null || echo ' + working tree')"
+  echo "build $1: $(sed -n 's/^JAMPACK_NATIVE:BOOL=/JAMPACK_NATIVE=/p' "$1/CMakeCache.txt" 2>/dev/null) $(sed -n 's/^CMAKE_CXX_FLAGS:STRING=/CXXFLAGS=/p' "$1/CMakeCache.txt" 2>/dev/null)"
+  echo "load $(cut -d' ' -f1-3 /proc/loadavg)"
+}
+provenance_end() { echo "end $(date -u +%FT%TZ), load $(cut -d' ' -f1-3 /proc/loadavg)"; }

@@ -209,6 +209,7 @@ print(f"{sys.argv[2]:<22} steps {n:3d}  cpu_s/step {t/n:.4f}  evals/step {e/n:8.
 PY
 }
 
+provenance "$build"
 echo "LAMMPS: $("$lmp" -h 2>/dev/null | sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - \(.*\)$/\1/p' | head -1)"
 echo "N $n, phi 0.66, dgamma 1e-4, $steps steps, max force component < 1e-14"
 echo "-- constant volume"
@@ -240,4 +241,5 @@ lammps_secant_run lammps-fire-dt0.05-secant fire "timestep 0.05
 min_modify tmax 10" "$P"
 jampack_run jampack-cg-pressure cg --ensemble pressure --pressure "$P"
 jampack_run jampack-fire-pressure fire --ensemble pressure --pressure "$P"
+provenance_end
 exit "$failed"

@@ -11,7 +11,8 @@
 # thermo steps). The speed of a shared machine changes from minute to minute (the same kernel
 # ran at 13.7 and 19.4 ns a minute apart), so the repetitions are interleaved and the fastest of
 # each is compared. Prints a header with the date, CPU, commit and load, every figure in ns per
-# particle per evaluation, and the ratios LAMMPS / jampack. Needs the `benchmarks` target of the build and LAMMPS' `lmp`.
+# particle per evaluation, and the ratios LAMMPS / jampack. Needs the `benchmarks` target of the
+# build and LAMMPS' `lmp`.
 set -euo pipefail
 here=$(dirname "$0")
 build=${1:-build}
@@ -24,11 +25,7 @@ REQUIRE_LAMMPS=1
 . "$here/common.sh"
 require_lammps bench/lammps/pair_session.sh
 
-echo "date $(date -u +%FT%TZ)"
-echo "cpu $(lscpu | sed -n 's/^Model name: *//p') ($(nproc) cores, $(grep -m1 -o -w avx512f /proc/cpuinfo || echo 'no avx512f'))"
-echo "commit $(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)$(git -C "$here" diff --quiet 2>/dev/null || echo ' + working tree')"
-echo "build $build: $(sed -n 's/^JAMPACK_NATIVE:BOOL=//p' "$build/CMakeCache.txt" | sed 's/^/JAMPACK_NATIVE=/') $(sed -n 's/^CMAKE_CXX_FLAGS:STRING=/CXXFLAGS=/p' "$build/CMakeCache.txt")"
-echo "load $(cut -d' ' -f1-3 /proc/loadavg)"
+provenance "$build"
 repeats=${REPEATS:-5}
 for n in $sizes; do
   steps=2000
@@ -53,4 +50,4 @@ print(f"  fastest: jampack {min(jp):.2f}, LAMMPS {min(ev):.2f} like for like ({m
       f"repetition by repetition like for like {min(e / j for e, j in zip(ev, jp)):.2f}-{max(e / j for e, j in zip(ev, jp)):.2f}x")
 PY
 done
-echo "end $(date -u +%FT%TZ), load $(cut -d' ' -f1-3 /proc/loadavg)"
+provenance_end
