@@ -70,8 +70,9 @@ std::map<pair_key, typename Scene::vector_type> interacting_pairs(Scene& s, cons
 }
 
 /// What a total energy is known to, for comparing two correct loops that round differently (the
-/// SIMD kernel's ghosts and rsqrt against all_pairs' nearest images): positions carry an ulp of their magnitude X (the
-/// largest |coordinate| or box length; sheared positions are never wrapped here), so a
+/// SIMD kernel's ghosts and rsqrt against all_pairs' nearest images): positions carry an ulp of
+/// their magnitude X (the largest |coordinate| or box length; sheared positions are never
+/// wrapped here), so a
 /// separation r_ij is known to about 4 sqrt(Dim) eps X, a pair energy to |f_ij| times that, and
 /// sum_ij |f_ij| <= tr(W) / r_min for central repulsive pairs (tr W = sum_ij f_ij r_ij). Plus the
 /// summation's 64 eps E. For typical overlaps this is ~1e-12 of E; for pairs placed at an overlap
