@@ -284,7 +284,13 @@ TEST_CASE_TEMPLATE("integer strains of a cubic box are the unsheared box: same e
     CAPTURE(g);
     fixture<Case> sheared(n, S(0.8), 21, g);  // same sizes and box lengths; positions of the strain-0 box
     REQUIRE(sheared.scene.box().lengths() == ref.scene.box().lengths());
+    // t = g L_g is rounded; reducing it by n L_x in a fused multiply-add (-march=native) keeps
+    // that rounding, so the reduced tilt is zero to an ulp of g L, and exactly zero unfused
+    using std::abs;
+    CHECK(abs(sheared.scene.box().tilt()) <= abs(g) * sheared.scene.box().lengths()[0] * eps<S>());
+#ifndef __FMA__
     CHECK(sheared.scene.box().tilt() == S(0));
+#endif
     CHECK(sheared.scene.box().strain() == g);
     check_same_physics(ref.scene, sheared.scene, ref.x, 16 * eps<S>());
     fixture<Case, all_pairs> brute(n, S(0.8), 21, g, all_pairs{});

@@ -99,16 +99,25 @@ std::vector<S> overlaps() {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("pair energy and force vanish at contact, r = D", P, JT_ALL_POTENTIALS) {
+// evaluate() forms delta = 1 - r (1/D): at r = D that is zero unless the product is fused
+// (-march=native contracts it to an FMA, which keeps the rounding of 1/D, |delta| <= eps). The
+// bound is the pair's own value at an overlap of 2 eps, and exact zero where nothing is fused.
+TEST_CASE_TEMPLATE("pair energy and force vanish at contact, r = D, to the rounding of 1/D", P, JT_ALL_POTENTIALS) {
   using S = typename P::scalar;
+  using std::abs;
   const auto pot = P::make();
   for (S d : contact_distances<S>()) {
     CAPTURE(d);
     CHECK(pot.cutoff(d) == d);
     CHECK(pot.energy(d, d) == S(0));
     const auto pe = pot.evaluate(d, d);
+    const auto bound = pot.evaluate(d * (1 - 2 * eps<S>()), d);
+    CHECK(abs(pe.energy) <= bound.energy);
+    CHECK(abs(pe.force_over_r) <= bound.force_over_r);
+#ifndef __FMA__
     CHECK(pe.energy == S(0));
     CHECK(pe.force_over_r == S(0));
+#endif
   }
 }
 

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 #include "support/scalars.hpp"
 
@@ -142,10 +143,25 @@ TEST_CASE_TEMPLATE("coincident particles are refused naming the pair, and a rela
   // one period apart is the same point
   x.col(17) = x.col(5) + vector_t<3, S>(s.box().lengths()[0], 0, 0);
   CHECK_THROWS_WITH_AS(s.check_distinct(x), doctest::Contains("coincide"), invalid_input);
-  // relax does not pay for that pass; the non-finite force then stops it, said as such
-  const auto rec = relax(s, x, fire{}, max_force_below{force_tolerance<S>()});
+  // relax does not pay for that pass; the non-finite force of r = 0 then stops it, said as such
+  auto y = x;
+  y.col(17) = y.col(5);
+  const auto rec = relax(s, y, fire{}, max_force_below{force_tolerance<S>()});
   CHECK(rec.relaxation.status == minimize_status::non_finite);
   CHECK_FALSE(rec.relaxation.converged());
+  // One period apart, the generic loop's minimum image is exactly 0 again. The packed kernel
+  // (a -march=native build) subtracts a ghost image fixed at the list build, x_j - L, whose
+  // rounding leaves r ~ 1e-15: a finite force along that residual. Either the relaxation stops
+  // as non_finite, or it converges with the pair pushed apart to contact.
+  const auto rec2 = relax(s, x, fire{}, max_force_below{force_tolerance<S>()});
+  if (std::string(s.kernel_name()) == "generic") {
+    CHECK(rec2.relaxation.status == minimize_status::non_finite);
+  } else if (rec2.relaxation.converged()) {
+    CHECK(s.box().minimum_image((x.col(17) - x.col(5)).eval()).norm() >=
+          (s.dispersity().diameter(5) + s.dispersity().diameter(17)) / 2 * (1 - S(1e-6)));
+  } else {
+    CHECK(rec2.relaxation.status == minimize_status::non_finite);
+  }
 }
 
 TEST_CASE_TEMPLATE("two and three overlapping spheres relax to touching: converged, every pair at r >= D (1 - ftol)", S,

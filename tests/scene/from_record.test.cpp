@@ -48,7 +48,9 @@ void check_same_physics(std::uint64_t seed, double strain) {
   const auto checked = with_record_scene<Dim, double, harmonic<double>>(r, 0.2, [&](auto&& scene) {
     using T = std::remove_cvref_t<decltype(scene)>;
     CHECK(std::is_same_v<T, two_class_record_scene<Dim, double, harmonic<double>>>);
-    CHECK(std::string(scene.kernel_name()) == "scalar");
+    // the packed kernel: on the build's widest lanes (avx512 or avx2 under -march=native; one
+    // scalar lane otherwise, whose bits are the generic loop's)
+    CHECK(std::string(scene.kernel_name()) == jampack::detail::native_lanes::name());
     CHECK(scene.neighbors().skin() == 0.2);
     positions_t<Dim, double> f;
     const auto e = scene.template compute<want_all>(x, &f);

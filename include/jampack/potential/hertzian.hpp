@@ -23,7 +23,9 @@ struct hertzian {
   pair_eval<Scalar> evaluate(Scalar r, Scalar d) const noexcept {
     using std::sqrt;
     const Scalar inv_d = Scalar(1) / d;
-    const Scalar delta = Scalar(1) - r * inv_d;
+    // clamped as in evaluate_rinv: within an ulp of contact a fused 1 - r (1/D) can be -1e-17,
+    // whose root would be NaN
+    const Scalar delta = std::max(Scalar(1) - r * inv_d, Scalar(0));
     const Scalar delta_3_2 = delta * sqrt(delta);
     return {Scalar(2) / Scalar(5) * epsilon * delta * delta_3_2, epsilon * delta_3_2 * inv_d / r};
   }

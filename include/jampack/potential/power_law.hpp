@@ -28,7 +28,7 @@ struct power_law {
   pair_eval<Scalar> evaluate(Scalar r, Scalar d) const noexcept {
     using std::pow;
     const Scalar inv_d = Scalar(1) / d;
-    const Scalar delta = Scalar(1) - r * inv_d;
+    const Scalar delta = std::max(Scalar(1) - r * inv_d, Scalar(0));  // as evaluate_rinv: no pow of -1e-17
     const Scalar delta_am1 = pow(delta, alpha - Scalar(1));
     return {epsilon * delta_am1 * delta / alpha, epsilon * delta_am1 * inv_d / r};
   }
