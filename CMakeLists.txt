@@ -16,6 +16,7 @@ option(JAMPACK_BUILD_BENCHMARKS "Build the Google Benchmark programs (target: be
 option(JAMPACK_SANITIZE "Build the doctest suite with AddressSanitizer and UndefinedBehaviorSanitizer (-O1 -g; docs/reliability.md)" OFF)
 option(JAMPACK_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; docs/reliability.md)" OFF)
 option(JAMPACK_NATIVE "Compile examples, benchmarks and the native test target with -march=native (the SIMD force kernel)" ON)
+option(JAMPACK_TEST_NATIVE "Build the whole doctest suite with -march=native: the SIMD kernel path of every test (CI runs it under the sanitizers)" OFF)
 option(JAMPACK_PORTABLE_TWINS "With JAMPACK_NATIVE: also build <program>-portable without -march, for tests/programs/native_portable.sh" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The reliability part of CI (issue 15, docs/reliability.md), run by .ci/run after the main suite:
 #  1. the doctest suite built with AddressSanitizer and UndefinedBehaviorSanitizer (GCC, -O1 -g,
-#     JAMPACK_SANITIZE=ON, build-asan/), every doctest executable run; the compile-only,
+#     JAMPACK_SANITIZE=ON, build-asan/) and with -march=native (JAMPACK_TEST_NATIVE=ON: every test
+#     on the SIMD kernel path, while the main ctest ran the portable suite), every doctest
+#     executable run; the compile-only,
 #     compile-fail and install tests are left out (no code of theirs runs; the main ctest ran
 #     them), so are the programs (JAMPACK_BUILD_EXAMPLES=OFF: they are shell scripts around the
 #     release tools);
@@ -16,7 +18,7 @@ start=$(date +%s)
 
 # JAMPACK_QUAD=OFF: the quad cases run in the release suite; in software arithmetic at -O1 under
 # ASan they would take a large part of CI's time for code paths the double cases cover.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DJAMPACK_SANITIZE=ON -DJAMPACK_QUAD=OFF \
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DJAMPACK_SANITIZE=ON -DJAMPACK_TEST_NATIVE=ON -DJAMPACK_QUAD=OFF \
   -DJAMPACK_BUILD_EXAMPLES=OFF -DJAMPACK_BUILD_BENCHMARKS=OFF > /dev/null
 cmake --build build-asan -j"$jobs"
 built=$(date +%s)

@@ -18,6 +18,19 @@ if(JAMPACK_SANITIZE)
   target_compile_options(jampack_doctest_main PRIVATE -O1 -g ${JAMPACK_SANITIZE_FLAGS})
 endif()
 
+# JAMPACK_TEST_NATIVE: every test on the SIMD kernel path (-march=native), the energy checks
+# with tolerances from the conditioning (docs/performance.md); the native twins below are then
+# the suite itself.
+if(JAMPACK_TEST_NATIVE)
+  list(APPEND JAMPACK_TEST_FLAGS -march=native)
+  # GCC 12 reports its own AVX-512 intrinsics (inlined from Eigen's packets) as reading
+  # uninitialized vectors, "maybe" at -O2 and for certain at -O1 (the sanitizer build): the false
+  # positive fixed in GCC 13, as for the programs (top-level CMakeLists.txt)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    list(APPEND JAMPACK_TEST_FLAGS -Wno-maybe-uninitialized -Wno-uninitialized)
+  endif()
+endif()
+
 # With JAMPACK_QUAD the tests link jampack::quad, and support/scalars.hpp adds quad to the
 # scalars of the physics tests.
 set(JAMPACK_TEST_LIBRARY jampack::jampack)
@@ -59,7 +72,7 @@ endforeach()
 # programs and benchmarks build with -march=native (JAMPACK_NATIVE) and run the SIMD kernel,
 # so its physics is tested again in that build: forces against the energy, the packed kernel
 # against the generic loop, and the lanes' compensated sums against their bound.
-if(JAMPACK_NATIVE)
+if(JAMPACK_NATIVE AND NOT JAMPACK_TEST_NATIVE)
   foreach(rel scene/forces scene/packed_kernel core/simd neighbor/neighbor_lists)
     string(REPLACE "/" "_" name ${rel})
     jampack_add_test(test_native_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${rel}.test.cpp ${JAMPACK_NATIVE_FLAGS})
