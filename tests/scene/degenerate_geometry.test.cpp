@@ -153,6 +153,7 @@ TEST_CASE_TEMPLATE("coincident particles are refused naming the pair, and a rela
   // (a -march=native build) subtracts a ghost image fixed at the list build, x_j - L, whose
   // rounding leaves r ~ 1e-15: a finite force along that residual. Either the relaxation stops
   // as non_finite, or it converges with the pair pushed apart to contact.
+  s.neighbors().invalidate();  // y's list saw no move of 17 (a period is no displacement)
   const auto rec2 = relax(s, x, fire{}, max_force_below{force_tolerance<S>()});
   if (std::string(s.kernel_name()) == "generic") {
     CHECK(rec2.relaxation.status == minimize_status::non_finite);
