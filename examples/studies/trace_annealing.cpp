@@ -59,23 +59,27 @@ long cycles_traced(Scene& scene, X& x, M& minimizer, const Conv& conv, const tra
   detail::append_leg(path, S(0), S(0.07), 1e-3);
   detail::append_leg(path, S(0.07), S(-0.07), 1e-3);
   detail::append_leg(path, S(-0.07), S(0), 1e-3);
-  X u = X::Zero(x.rows(), x.cols());
+  // buffers kept across steps (assignments reuse their storage); filled only where asked for
+  const bool extrapolating = o.extrapolate_below > 0, dumping = o.dump_above < std::numeric_limits<long>::max();
+  X u = X::Zero(x.rows(), x.cols()), before = u, affine = u;
   S last_step = 0;
   long k = 0, extrapolated = 0, evals = 0;
   int dumped = 0;
   const S gamma0 = scene.box().strain();
   for (long c = 1; c <= o.cycles; ++c)
     for (S g : path) {
-      const X before = x;
+      if (dumping) before = x;
       const S strain_before = scene.box().strain(), step = gamma0 + g - strain_before;
       affine_shear(scene.box(), x, step);
-      const X affine = x;
-      if (last_step != 0 && u.cwiseAbs().maxCoeff() < S(o.extrapolate_below)) x += u * (step / last_step), ++extrapolated;
+      if (extrapolating) {
+        affine = x;
+        if (last_step != 0 && u.cwiseAbs().maxCoeff() < S(o.extrapolate_below)) x += u * (step / last_step), ++extrapolated;
+      }
       auto rec = relax(scene, x, minimizer, conv, constant_volume{});
       rec.step = ++k;
       evals += rec.relaxation.force_evaluations;
       log.write("cycle", rec);
-      if (rec.relaxation.force_evaluations > o.dump_above && dumped < 4) {
+      if (dumping && rec.relaxation.force_evaluations > o.dump_above && dumped < 4) {
         auto at_start = scene;
         at_start.box().set_strain(strain_before);
         tools::write_output("dump_" + std::to_string(k) + ".data", at_start, before);
@@ -86,7 +90,7 @@ long cycles_traced(Scene& scene, X& x, M& minimizer, const Conv& conv, const tra
         tools::summary("status", to_string(rec.relaxation.status));
         return evals;
       }
-      u = x - affine;
+      if (extrapolating) u = x - affine;
       last_step = step;
     }
   tools::summary("extrapolated_steps", extrapolated);
