@@ -1,6 +1,7 @@
 // trace-annealing: where a mechanical annealing spends its force evaluations (issue 11 item 3).
 // Reads a packing at its phi_J, compresses it to --phi in steps of 1e-4 and shears it
-// cyclically (0 -> A -> 0 -> -A -> 0, dgamma 1e-3, A = 0.07) as anneal_by_cyclic_shear does,
+// cyclically (0 -> A -> 0 -> -A -> 0, dgamma 1e-3, A = 0.07: annealing_parameters' defaults)
+// along cyclic_shear's path, as anneal_by_cyclic_shear does,
 // writing one CSV row per minimization: stage, step, strain, evaluations, wall time, E/N, Z,
 // Z_NR, the residual and the status. Two experiments on top of the protocol's own path:
 //   --extrapolate-below u: start each strain step from the affine move plus the last step's
@@ -56,9 +57,11 @@ template <class Scene, class X, class M, class Conv>
 long cycles_traced(Scene& scene, X& x, M& minimizer, const Conv& conv, const trace_options& o, step_log& log) {
   using S = typename Scene::scalar_type;
   std::vector<S> path;
-  detail::append_leg(path, S(0), S(0.07), 1e-3);
-  detail::append_leg(path, S(0.07), S(-0.07), 1e-3);
-  detail::append_leg(path, S(-0.07), S(0), 1e-3);
+  const annealing_parameters p;  // the protocol's amplitude and strain step, from one place
+  const S a = S(p.amplitude);
+  detail::append_leg(path, S(0), a, p.dgamma);
+  detail::append_leg(path, a, -a, p.dgamma);
+  detail::append_leg(path, -a, S(0), p.dgamma);
   // buffers kept across steps (assignments reuse their storage); filled only where asked for
   const bool extrapolating = o.extrapolate_below > 0, dumping = o.dump_above < std::numeric_limits<long>::max();
   X u = X::Zero(x.rows(), x.cols()), before = u, affine = u;
@@ -110,7 +113,7 @@ int trace(const tools::po::variables_map& vm, const trace_options& o) {
       const auto t0 = std::chrono::steady_clock::now();
       compression_state<S> cs;
       auto logged = [&](const auto& rec, const auto&, const auto&) { log.write("compress", rec); };
-      isotropic_compression(scene, x, minimizer, conv, S(o.phi), 1e-4, logged, cs, null_observer{});
+      isotropic_compression(scene, x, minimizer, conv, S(o.phi), annealing_parameters{}.compress_step, logged, cs, null_observer{});
       tools::summary("compression_evals", cs.force_evaluations);
       tools::summary("cycle_evals", cycles_traced(scene, x, minimizer, conv, o, log));
       tools::summary("wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
