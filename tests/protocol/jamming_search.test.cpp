@@ -7,6 +7,9 @@
 //   end it is jammed with a mechanically stable contact network (Z_NR near 2d);
 // - phi_J of N = 256 lies in [0.63, 0.66] (random close packing of the BD mixture);
 // - the search is deterministic: the same start gives the same bits;
+// - the extrapolated final decompression steps by the stated fraction of the distance to the
+//   phi_J of E = c (phi - phi_J)^alpha, and ends with an unjammed packing at phi_J whose
+//   jammed end is jammed, in fewer minimizations than the fixed steps;
 // - bad parameters throw invalid_input naming the value; a search with no bracket says so.
 
 #include <doctest/doctest.h>
@@ -185,6 +188,12 @@ TEST_CASE("the jamming search rejects bad parameters and starts naming the value
   jp = {};
   jp.dphi_start = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_WITH_AS((void)jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("dphi_start"), invalid_input);
+  for (double f : {1.0, -0.1, std::numeric_limits<double>::quiet_NaN()}) {
+    jp = {};
+    jp.final_decompress_fraction = f;
+    CHECK_THROWS_WITH_AS((void)jamming_search(p.scene, p.x, cg, conv, jp), doctest::Contains("final_decompress_fraction is "),
+                         invalid_input);
+  }
   jp = {};
   jp.phi_min = 0.6;
   jp.phi_max = 0.55;
@@ -219,4 +228,78 @@ TEST_CASE("the search's energy thresholds mean one overlap whatever the potentia
   stiff.epsilon = 3;
   CHECK(detail::energy_at_harmonic_overlap(stiff, 1e-6) ==
         doctest::Approx(3 * 0.4 * std::pow(std::sqrt(2e-6 / 3), 2.5)).epsilon(1e-12));
+}
+
+TEST_CASE("the extrapolated decompression step is the fraction asked of the distance to phi_J where E = c (phi - phi_J)^alpha") {
+  // two minimizations on the curve E/N = c (phi - phi_J)^alpha: the line through (phi, (E/N)^(1/alpha))
+  // meets zero at phi_J exactly, whatever c
+  for (double alpha : {2.0, 2.5}) {
+    const double phi_j = 0.642, c = 0.37, fine = 1e-6;
+    jamming_state<double> st;
+    st.prev_phi = 0.6440;
+    st.phi = 0.6436;
+    st.prev_energy = c * std::pow(st.prev_phi - phi_j, alpha);
+    st.energy = c * std::pow(st.phi - phi_j, alpha);
+    CAPTURE(alpha);
+    CHECK(detail::decompression_step(st, alpha, 0.5, fine) == doctest::Approx(0.5 * (st.phi - phi_j)).epsilon(1e-10));
+    CHECK(detail::decompression_step(st, alpha, 0.25, fine) == doctest::Approx(0.25 * (st.phi - phi_j)).epsilon(1e-10));
+    CHECK(detail::decompression_step(st, alpha, 0.0, fine) == fine);  // the SI's fixed steps
+    // never below the fine step: 2e-6 above phi_J, half the distance is 1e-6 ... and a quarter is not taken
+    st.prev_phi = phi_j + 4e-6;
+    st.phi = phi_j + 2e-6;
+    st.prev_energy = c * std::pow(4e-6, alpha);
+    st.energy = c * std::pow(2e-6, alpha);
+    CHECK(detail::decompression_step(st, alpha, 0.25, fine) == fine);
+  }
+  // the fine step wherever the two points do not define a rising line
+  jamming_state<double> first;  // no minimization before
+  first.phi = 0.644;
+  first.energy = 1e-6;
+  CHECK(detail::decompression_step(first, 2.0, 0.5, 1e-6) == 1e-6);
+  jamming_state<double> falling = first;  // energy higher at the lower density: after a rearrangement
+  falling.prev_phi = 0.6441;
+  falling.prev_energy = 0.5e-6;
+  CHECK(detail::decompression_step(falling, 2.0, 0.5, 1e-6) == 1e-6);
+  jamming_state<double> zero = falling;  // unjammed before
+  zero.prev_energy = 0;
+  CHECK(detail::decompression_step(zero, 2.0, 0.5, 1e-6) == 1e-6);
+}
+
+TEST_CASE("the extrapolated final decompression ends unjammed at phi_J with a jammed end, in fewer minimizations than fixed steps") {
+  // the final cycle from 2e-5 below the prepared packing's phi_J, compressed to E/N > 1e-8, so
+  // that the way down is long (hundreds of fixed steps of 1e-6)
+  const auto& prep = prepared_at_jamming<double>();
+  auto start = prep.at_phi_j;
+  set_packing_fraction(start.scene, start.x, prep.search.phi_j - 2e-5);
+  fire minimizer;
+  const max_force_below conv{1e-14};
+  jamming_parameters jp;
+  jp.dphi_start = 5e-6;
+  jp.dphi_min = 5e-7;
+  jp.final_compress_energy = 1e-8;
+  auto fixed = start, extrapolated = start;
+  const auto rf = jamming_search(fixed.scene, fixed.x, minimizer, conv, jp);
+  jp.final_decompress_fraction = 0.5;
+  const auto re = jamming_search(extrapolated.scene, extrapolated.x, minimizer, conv, jp);
+  REQUIRE(rf.status == jamming_status::converged);
+  REQUIRE(re.status == jamming_status::converged);
+  CAPTURE(rf.phi_j);
+  CAPTURE(re.phi_j);
+  CAPTURE(rf.minimizations);
+  CAPTURE(re.minimizations);
+  CHECK(re.minimizations * 3 < rf.minimizations);
+  // on one branch of minima the unjamming point does not depend on the steps taken down to it:
+  // this shallow cycle of 64 spheres has no rearrangement on the way down, so the two routes end
+  // within one fine step of each other (8e-8 apart), each with a bracket of one fine step (a
+  // 3D N = 500 search, with rearrangements, is compared in docs/performance.md)
+  CHECK(std::abs(re.phi_j - rf.phi_j) <= 1e-6);
+  CHECK(re.phi_jammed - re.phi_j <= 1.01e-6);
+  // the bracket is real: the packing left at phi_J is unjammed, and its jammed end was jammed
+  CHECK(re.phi_jammed > re.phi_j);
+  CHECK(re.energy_per_particle_jammed > 1e-16);
+  auto& q = extrapolated;
+  CHECK(packing_fraction(q.scene, q.x) == doctest::Approx(re.phi_j).epsilon(1e-14));
+  const auto at = rapid_quench(q.scene, q.x, minimizer, conv, re.phi_j);
+  REQUIRE(at.relaxation.converged());
+  CHECK(at.relaxation.value / 64 <= 1e-16);
 }

@@ -131,6 +131,9 @@ void checkpoint_fields(jamming_state<S>& s, F&& f) {
   f("bracketed", s.bracketed);
   f("last_unjammed", s.last_unjammed);
   f("last_jammed", s.last_jammed);
+  f("energy", s.energy);
+  f("prev_phi", s.prev_phi);
+  f("prev_energy", s.prev_energy);
   f("result", s.result);
 }
 

@@ -32,7 +32,12 @@ struct jamming_parameters {
   double jammed_energy = 1e-16;      ///< jammed when E/N > this after minimization (harmonic; see above)
   double final_compress_step = 1e-5; ///< final cycle: compress in these steps ...
   double final_compress_energy = 1e-6;  ///< ... until E/N > this (harmonic; see above),
-  double final_decompress_step = 1e-6;  ///< then decompress in these steps until unjammed
+  double final_decompress_step = 1e-6;  ///< then decompress in steps of at least this until unjammed
+  /// Final decompression by the scaling E ~ (phi - phi_J)^alpha of a jammed packing (alpha the
+  /// pair's exponent): each step is this fraction of the distance to the phi_J that the last two
+  /// minimizations extrapolate to, never below final_decompress_step; 0 gives the SI's fixed
+  /// steps of final_decompress_step all the way down (the reference; docs/performance.md).
+  double final_decompress_fraction = 0;
   bool final_cycle = true;
   double phi_max = 0.95;             ///< no bracket if compression passes this unjammed
   double phi_min = 0.05;             ///< no bracket if decompression passes this jammed
@@ -112,6 +117,13 @@ double energy_at_harmonic_overlap(const Pot& pot, double e_harmonic) {
   }
 }
 
+/// The pair's exponent alpha (V ~ delta^alpha), 2 for potentials that do not state one.
+template <class Pot>
+double energy_exponent(const Pot& pot) {
+  if constexpr (requires { pot.exponent(); }) return double(pot.exponent());
+  else return 2;
+}
+
 inline void check_jamming(const jamming_parameters& p) {
   auto positive = [](double v, const char* what) {
     if (!(v > 0) || !std::isfinite(v)) throw_invalid(what, " is ", v, "; it must be finite and > 0");
@@ -122,6 +134,8 @@ inline void check_jamming(const jamming_parameters& p) {
   positive(p.final_compress_step, "final_compress_step");
   positive(p.final_compress_energy, "final_compress_energy");
   positive(p.final_decompress_step, "final_decompress_step");
+  if (!(p.final_decompress_fraction >= 0 && p.final_decompress_fraction < 1))
+    throw_invalid("final_decompress_fraction is ", p.final_decompress_fraction, "; it must lie in [0, 1)");
   if (!(p.phi_max > 0 && p.phi_max < 1)) throw_invalid("phi_max is ", p.phi_max, "; it must lie in (0, 1)");
   if (!(p.phi_min > 0 && p.phi_min < p.phi_max)) throw_invalid("phi_min is ", p.phi_min, "; it must lie in (0, phi_max)");
 }
@@ -141,8 +155,29 @@ struct jamming_state {
   bool jammed = false;   ///< the last classification (compress: E/N above final_compress_energy)
   bool bracketed = false;
   S last_unjammed = std::numeric_limits<S>::quiet_NaN(), last_jammed = std::numeric_limits<S>::quiet_NaN();
+  S energy = std::numeric_limits<S>::quiet_NaN();       ///< E/N of the last minimization
+  S prev_phi = std::numeric_limits<S>::quiet_NaN();     ///< phi and E/N of the one before
+  S prev_energy = std::numeric_limits<S>::quiet_NaN();
   jamming_result<S> result;  ///< the counts and the bracket so far; final once phase is done
 };
+
+namespace detail {
+
+/// The final decompression's next step: `fraction` of the distance to the phi_J where the
+/// line through the last two (phi, (E/N)^(1/alpha)) points meets zero, at least `fine`; `fine`
+/// where those points do not define a rising line (the first step, an energy at zero).
+template <class S>
+S decompression_step(const jamming_state<S>& st, double alpha, double fraction, S fine) {
+  using std::pow;
+  if (fraction == 0 || !(st.energy > 0) || !(st.prev_energy > 0) || st.prev_phi == st.phi) return fine;
+  const S e = pow(st.energy, S(1 / alpha)), ep = pow(st.prev_energy, S(1 / alpha));
+  const S slope = (ep - e) / (st.prev_phi - st.phi);
+  if (!(slope > 0) || !std::isfinite(double(slope))) return fine;
+  const S step = S(fraction) * (e / slope);
+  return step > fine ? step : fine;
+}
+
+}  // namespace detail
 
 /// Jamming-density search from the current configuration. Leaves x at phi_j (unjammed, relaxed).
 /// Jammed means E/N > jammed_energy after minimization. The energy is relaxed at each density
@@ -165,6 +200,7 @@ template <class Scene, class M, class Conv, class Hook = null_observer>
   const S n = S(particle_count(x));
   const S jammed_energy = S(detail::energy_at_harmonic_overlap(scene.potential(), p.jammed_energy));
   const S compress_energy = S(detail::energy_at_harmonic_overlap(scene.potential(), p.final_compress_energy));
+  const double alpha = detail::energy_exponent(scene.potential());
   // relax at phi and classify; false when the budget is spent
   auto relax_at = [&](S target, bool& jammed, S threshold) -> bool {
     if (out.minimizations >= p.max_minimizations) return false;
@@ -179,7 +215,10 @@ template <class Scene, class M, class Conv, class Hook = null_observer>
     }
     jammed = rec.relaxation.value / n > S(threshold);
     if (jammed) out.energy_per_particle_jammed = rec.relaxation.value / n;
+    st.prev_phi = st.phi;
+    st.prev_energy = st.energy;
     st.phi = target;
+    st.energy = rec.relaxation.value / n;
     return true;
   };
   auto stop = [&] {  // out of range or out of budget: no_bracket, as the result stands
@@ -227,7 +266,7 @@ template <class Scene, class M, class Conv, class Hook = null_observer>
       if (!relax_at(next, st.jammed, compress_energy)) { stop(); break; }
       if (st.jammed) st.phase = jamming_phase::decompress;  // then decompress finely until unjammed
     } else {
-      const S next = st.phi - S(p.final_decompress_step);
+      const S next = st.phi - detail::decompression_step(st, alpha, p.final_decompress_fraction, S(p.final_decompress_step));
       if (next <= S(p.phi_min)) { stop(); break; }
       const S before = st.phi;
       if (!relax_at(next, st.jammed, jammed_energy)) { stop(); break; }
