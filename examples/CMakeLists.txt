@@ -25,6 +25,7 @@ if(JAMPACK_MPI)  # its samples over the ranks when started by mpirun (tools/mpi_
 endif()
 jampack_add_program(trace-relaxation studies/trace_relaxation.cpp)
 jampack_add_program(trace-annealing studies/trace_annealing.cpp)
+jampack_add_program(trace-jamming studies/trace_jamming.cpp)
 jampack_add_program(power-law-search studies/power_law_search.cpp)
 jampack_add_program(jampack-hs tools/hs.cpp)
 # Portable twins of the five programs: compiled without -march, so they run the generic force

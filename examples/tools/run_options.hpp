@@ -64,11 +64,16 @@ inline void add_jamming_options(po::options_description& desc) {
       ("dphi-start", po::value<double>()->default_value(5e-4), "first compression step")
       ("dphi-min", po::value<double>()->default_value(1e-6), "bisection ends below this step")
       ("jammed-energy", po::value<double>()->default_value(1e-16), "jammed when E/N exceeds this")
-      ("final-cycle", po::value<bool>()->default_value(true), "final compression (1e-5 to E/N > 1e-6) and decompression (1e-6)");
+      ("final-cycle", po::value<bool>()->default_value(true), "final compression (1e-5 to E/N > 1e-6) and decompression (1e-6)")
+      ("final-compress-step", po::value<double>()->default_value(1e-5), "final cycle: compression step")
+      ("final-decompress-fraction", po::value<double>()->default_value(0),
+       "final cycle: each decompression step this fraction of the distance to the phi_J extrapolated from E ~ (phi - phi_J)^alpha, "
+       "at least 1e-6; 0: steps of 1e-6 (the SI)");
 }
 inline jampack::jamming_parameters jamming_parameters_from(const po::variables_map& vm) {
   return {.dphi_start = vm["dphi-start"].as<double>(), .dphi_min = vm["dphi-min"].as<double>(),
-          .jammed_energy = vm["jammed-energy"].as<double>(), .final_cycle = vm["final-cycle"].as<bool>()};
+          .jammed_energy = vm["jammed-energy"].as<double>(), .final_compress_step = vm["final-compress-step"].as<double>(),
+          .final_decompress_fraction = vm["final-decompress-fraction"].as<double>(), .final_cycle = vm["final-cycle"].as<bool>()};
 }
 
 /// The preparations of the paper's Methods (protocol/preparation.hpp): hard-sphere MC before
