@@ -34,6 +34,8 @@ inline void check_jam_options(const po::variables_map& vm) {
   require<int>(vm, "samples", [](int s) { return s >= 1; }, "it must be >= 1");
   require<long>(vm, "every", [](long e) { return e >= 1; }, "it must be >= 1");
   require<double>(vm, "dphi-min", [](double d) { return d > 0; }, "it must be > 0");
+  require<double>(vm, "final-compress-step", [](double d) { return d > 0 && d < 1; }, "it must lie in (0, 1)");
+  require<double>(vm, "final-decompress-fraction", [](double f) { return f >= 0 && f < 1; }, "it must lie in [0, 1)");
   check_start_and_minimizer(vm);
   check_checkpoint_options(vm);
   require<double>(vm, "eos-to", in_unit_interval, "it must lie in (0, 1)");

@@ -31,6 +31,8 @@ expect_fail "--steady-window is 0" s.csv "$SH" --N 64 --samples 2 --steady-windo
 expect_fail "--samples is 0" j.data "$JAM" --N 32 --samples 0 --output j.data
 expect_fail "--samples is -2" j.data "$JAM" --N 32 --samples -2 --output j.data
 expect_fail "--dphi-min is 0" j.data "$JAM" --N 32 --dphi-min 0 --output j.data
+expect_fail "--final-decompress-fraction is 1" j.data "$JAM" --N 32 --final-decompress-fraction 1 --output j.data
+expect_fail "--final-compress-step is 0" j.data "$JAM" --N 32 --final-compress-step 0 --output j.data
 expect_fail "--phi is 1.5" j.data "$JAM" --N 32 --phi 1.5 --output j.data
 expect_fail "--minimizer is 'bogus'" j.data "$JAM" --N 32 --minimizer bogus --output j.data
 expect_fail "cannot open input file 'missing.data'" j.data "$JAM" --input missing.data --output j.data
