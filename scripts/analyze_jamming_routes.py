@@ -17,6 +17,7 @@ import re
 ROUTES = [("ref", "SI search (compress 1e-5, decompress 1e-6)"),
           ("skin", "SI search, skin 0.12 (rounding only)"),
           ("f5", "decompression extrapolated (fraction 0.5)"),
+          ("f25", "decompression extrapolated (fraction 0.25)"),
           ("f5c4", "decompression extrapolated, compression 1e-4")]
 
 

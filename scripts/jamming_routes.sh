@@ -6,6 +6,7 @@
 #   skin  the same search with a Verlet skin of 0.12 instead of 0.1: the same forces summed in
 #         another order, i.e. the reference's own sensitivity to rounding;
 #   f5    decompression steps of half the distance to the phi_J extrapolated from E ~ dphi^2;
+#   f25   the same with a quarter of the distance;
 #   f5c4  that, and final compression steps of 1e-4.
 # One summary (.txt) and one CSV (a row per minimization) per run; a run whose summary exists
 # is skipped, so seed ranges split across sessions. Then scripts/analyze_jamming_routes.py DIR.
@@ -29,5 +30,6 @@ for ((seed = first; seed <= last; ++seed)); do
   run ref "$seed"
   run skin "$seed" --skin 0.12
   run f5 "$seed" --final-decompress-fraction 0.5
+  run f25 "$seed" --final-decompress-fraction 0.25
   run f5c4 "$seed" --final-decompress-fraction 0.5 --final-compress-step 1e-4
 done

@@ -1,8 +1,8 @@
 // trace-jamming: where the SI's jamming search spends its force evaluations (issue 11 item 2).
 // The start of `jampack-jam --sizes bd --N n --seed s` (a random 3D BD packing quenched at
 // phi = 0.6; FIRE, max |f| < 1e-14), then the search, writing one CSV row per minimization:
-// phase, phi, E/N, the classification and the evaluations it took. The final cycle's steps are
-// options, to measure how they move phi_J and the cost:
+// the phase it leaves the search in, phi, E/N, the classification and the evaluations it
+// took. The final cycle's steps are options, to measure how they move phi_J and the cost:
 //
 //   trace-jamming --N 500 --seed 1 --csv search.csv [--final-compress-step 1e-5]
 //                 [--final-decompress-fraction 0] [--skin 0.1]
@@ -28,7 +28,7 @@ int trace(const tools::po::variables_map& vm) {
   const jamming_parameters jp = tools::jamming_parameters_from(vm);
   std::ofstream csv(vm["csv"].as<std::string>());
   csv.precision(12);
-  csv << "minimization,phase,phi,energy_pp,jammed,evals,cumulative_evals\n";
+  csv << "minimization,phase_after,phi,energy_pp,jammed,evals,cumulative_evals\n";  // the phase it leaves the search in
   long before = 0;
   auto row = [&](const jamming_state<double>& st) {  // the minimization just done
     const auto& r = st.result;
