@@ -9,7 +9,8 @@ sample and the sample mean at a few offsets), and main Fig. 1d, the energy per p
 Z_NR along the shear beyond gamma_j (a shear-jammed packing sits on the compression branch
 E(Z_NR) of an isotropically jammed one).
 
-usage: analyze_shear_jamming.py DIR [plot.png]   (reads DIR/shear_<phi_a>.txt and _k.csv; with
+usage: analyze_shear_jamming.py DIR [plot.png]   (reads DIR/shear_<phi_a>.txt and _k.csv, or
+       shear_<phi_a>.csv for a run of one input; with
        plot.png also writes plot_s3.png and plot_pe_znr.png)
 """
 import glob
@@ -33,6 +34,8 @@ def main():
         while f"sample_{k}_status" in s:
             gj = float(s.get(f"sample_{k}_gamma_j", "nan"))
             csv = os.path.join(folder, f"shear_{pa}_{k}.csv")
+            if not os.path.exists(csv) and k == 0 and f"sample_1_status" not in s:
+                csv = os.path.join(folder, f"shear_{pa}.csv")  # one input: no sample suffix
             frac, start = float("nan"), "-"
             if os.path.exists(csv):
                 d = np.genfromtxt(csv, delimiter=",", names=True, dtype=None, encoding=None)
