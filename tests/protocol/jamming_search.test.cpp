@@ -50,6 +50,24 @@ const prepared<S>& prepared_at_jamming() {
   return p;
 }
 
+/// The prepared packing 2e-5 below its phi_J: a start for searches that stay near one basin.
+template <class S>
+packing<S> below_phi_j(const prepared<S>& prep) {
+  auto start = prep.at_phi_j;
+  set_packing_fraction(start.scene, start.x, prep.search.phi_j - S(2e-5));
+  return start;
+}
+
+/// A fine search from there (dphi 5e-6 halving below 5e-7), its final compression up to
+/// E/N > final_energy.
+inline jamming_parameters fine_search(double final_energy) {
+  jamming_parameters jp;
+  jp.dphi_start = 5e-6;
+  jp.dphi_min = 5e-7;
+  jp.final_compress_energy = final_energy;
+  return jp;
+}
+
 }  // namespace
 
 // not quad: a search is hundreds of minimizations, minutes in software arithmetic
@@ -147,14 +165,10 @@ TEST_CASE("phi_J of a 3D BD packing of 256 spheres lies in [0.63, 0.66]") {
 TEST_CASE_TEMPLATE("the jamming search is deterministic: the same start gives the same result to the bit", S, JT_SCALARS_NOT_QUAD) {
   // from 2e-5 below the prepared packing's phi_J, bisection and final cycle included
   const auto& prep = prepared_at_jamming<S>();
-  auto start = prep.at_phi_j;
-  set_packing_fraction(start.scene, start.x, prep.search.phi_j - S(2e-5));
+  const auto start = below_phi_j(prep);
   fire minimizer;
   const max_force_below conv{force_tolerance<S>()};
-  jamming_parameters jp;
-  jp.dphi_start = 5e-6;
-  jp.dphi_min = 5e-7;
-  jp.final_compress_energy = 1e-10;
+  const jamming_parameters jp = fine_search(1e-10);
   auto a = start, b = start;
   const auto ra = jamming_search(a.scene, a.x, minimizer, conv, jp);
   const auto rb = jamming_search(b.scene, b.x, minimizer, conv, jp);
@@ -269,14 +283,10 @@ TEST_CASE("the extrapolated final decompression ends unjammed at phi_J with a ja
   // the final cycle from 2e-5 below the prepared packing's phi_J, compressed to E/N > 1e-8, so
   // that the way down is long (hundreds of fixed steps of 1e-6)
   const auto& prep = prepared_at_jamming<double>();
-  auto start = prep.at_phi_j;
-  set_packing_fraction(start.scene, start.x, prep.search.phi_j - 2e-5);
+  const auto start = below_phi_j(prep);
   fire minimizer;
   const max_force_below conv{1e-14};
-  jamming_parameters jp;
-  jp.dphi_start = 5e-6;
-  jp.dphi_min = 5e-7;
-  jp.final_compress_energy = 1e-8;
+  jamming_parameters jp = fine_search(1e-8);
   auto fixed = start, extrapolated = start;
   const auto rf = jamming_search(fixed.scene, fixed.x, minimizer, conv, jp);
   jp.final_decompress_fraction = 0.5;
