@@ -103,25 +103,26 @@ void summarize(const jamming_result<S>& r, const std::string& prefix, Emit&& emi
 
 namespace detail {
 
-/// The energy per contact at the overlap where a harmonic contact holds e_harmonic:
-/// delta = sqrt(2 e / epsilon), V = (epsilon / alpha) delta^alpha. e itself for alpha = 2 (and
-/// for potentials without an exponent).
-template <class Pot>
-double energy_at_harmonic_overlap(const Pot& pot, double e_harmonic) {
-  if constexpr (requires { pot.exponent(); pot.epsilon; }) {
-    const double alpha = double(pot.exponent()), eps = double(pot.epsilon);
-    if (alpha == 2) return e_harmonic;
-    return eps / alpha * std::pow(2 * e_harmonic / eps, alpha / 2);
-  } else {
-    return e_harmonic;
-  }
-}
-
 /// The pair's exponent alpha (V ~ delta^alpha), 2 for potentials that do not state one.
 template <class Pot>
 double energy_exponent(const Pot& pot) {
   if constexpr (requires { pot.exponent(); }) return double(pot.exponent());
   else return 2;
+}
+
+/// The energy per contact at the overlap where a harmonic contact holds e_harmonic:
+/// delta = sqrt(2 e / epsilon), V = (epsilon / alpha) delta^alpha. e itself for alpha = 2 (and
+/// for potentials without an exponent).
+template <class Pot>
+double energy_at_harmonic_overlap(const Pot& pot, double e_harmonic) {
+  const double alpha = energy_exponent(pot);
+  if constexpr (requires { pot.epsilon; }) {
+    if (alpha == 2) return e_harmonic;
+    const double eps = double(pot.epsilon);
+    return eps / alpha * std::pow(2 * e_harmonic / eps, alpha / 2);
+  } else {
+    return e_harmonic;
+  }
 }
 
 inline void check_jamming(const jamming_parameters& p) {
@@ -213,12 +214,12 @@ template <class Scene, class M, class Conv, class Hook = null_observer>
       out.first_failure_phi = target;
       out.first_failure_max_force = rec.relaxation.max_force;
     }
-    jammed = rec.relaxation.value / n > S(threshold);
-    if (jammed) out.energy_per_particle_jammed = rec.relaxation.value / n;
     st.prev_phi = st.phi;
     st.prev_energy = st.energy;
     st.phi = target;
     st.energy = rec.relaxation.value / n;
+    jammed = st.energy > S(threshold);
+    if (jammed) out.energy_per_particle_jammed = st.energy;
     return true;
   };
   auto stop = [&] {  // out of range or out of budget: no_bracket, as the result stands
