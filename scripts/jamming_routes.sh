@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The SI's jamming search against cheaper final cycles, on the same starts (issue 11 item 2;
-# docs/performance.md "One jamming search"): for each seed, build/bin/trace-jamming (3D BD,
+# docs/performance.md "A cheaper final cycle"): for each seed, build/bin/trace-jamming (3D BD,
 # N, random start quenched at 0.6, FIRE to max |f| < 1e-14) runs
 #   ref   the SI's search (final compression 1e-5, decompression 1e-6);
 #   skin  the same search with a Verlet skin of 0.12 instead of 0.1: the same forces summed in
@@ -20,10 +20,10 @@ bin=${BIN:-build/bin}
 n=${N:-500}
 mkdir -p "$out"
 run() {  # name seed options...
-  local f="$out/$1_N${n}_s$2"
+  local f="$out/$1_N${n}_s$2" k=$2
   shift 2
   [ -s "$f.txt" ] && return 0
-  "$bin/trace-jamming" --N "$n" --seed "$seed" --csv "$f.csv" "$@" > "$f.txt.partial" || true
+  "$bin/trace-jamming" --N "$n" --seed "$k" --csv "$f.csv" "$@" > "$f.txt.partial" || true
   mv "$f.txt.partial" "$f.txt"
 }
 for ((seed = first; seed <= last; ++seed)); do
