@@ -83,7 +83,7 @@ endforeach()
 # so its physics is tested again in that build: forces against the energy, the packed kernel
 # against the generic loop, and the lanes' compensated sums against their bound.
 if(JAMPACK_NATIVE AND NOT JAMPACK_TEST_NATIVE)
-  foreach(rel scene/forces scene/packed_kernel core/simd neighbor/neighbor_lists)
+  foreach(rel scene/forces scene/packed_kernel scene/threaded_evaluation core/simd neighbor/neighbor_lists)
     string(REPLACE "/" "_" name ${rel})
     jampack_add_test(test_native_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${rel}.test.cpp ${JAMPACK_NATIVE_FLAGS})
   endforeach()

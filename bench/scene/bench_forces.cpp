@@ -3,7 +3,8 @@
 // unrelaxed), neighbor policy, scalar type and loop (the packed kernel, or the generic loop).
 // Also the Verlet rebuild and the skin trade-off: evaluation cost against FIRE steps with
 // rebuilds, and (model/...) the PD model and the Hertzian and power-law potentials against BD
-// harmonic at N = 2000.
+// harmonic at N = 2000, and threads inside one evaluation (threaded/..., timed by the wall
+// clock).
 //
 // Counters are plain numbers computed from the CPU time of the timed loop (std::clock: the
 // benchmark machine is shared, and wall time counts the time other jobs hold the core):
@@ -20,7 +21,9 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <ctime>
+#include <string>
 #include <vector>
 
 #include "support/packings.hpp"
@@ -88,6 +91,30 @@ void BM_evaluate(benchmark::State& state) {
   auto p = make_packing<S>(Kind, n);
   scene sc(harmonic<S>{}, p.sizes, p.box, make_neighbors<S, Nb>(skin));
   time_evaluations<Generic>(state, sc, p.x);
+}
+
+/// Threads inside one evaluation (scene::set_evaluation_threads) on the relaxed BD packing,
+/// skin 0.1: range(1) threads on full rows, or 0 for the serial half-list kernel. Timed by the
+/// wall clock (CPU time would add up the threads), so ns_per_particle here is wall time per
+/// evaluation per particle, for every row alike; compare the rows of one run.
+void BM_threaded(benchmark::State& state) {
+  const auto n = static_cast<index_type>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  auto p = jb::relaxed_bd<double>(n);
+  scene sc(harmonic<double>{}, p.sizes, p.box, verlet_list<3, double>(0.1));
+  sc.set_evaluation_threads(threads);
+  positions_t<3, double> f(3, n);
+  auto e = sc.evaluate(p.x, f);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    e = sc.evaluate(p.x, f);
+    benchmark::DoNotOptimize(e);
+    benchmark::DoNotOptimize(f.data());
+  }
+  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+  set_counters(state, sc, ns, n, e.contacts);
+  state.counters["threads"] = threads;
+  state.SetLabel(std::string(decltype(sc)::kernel_name()) + (threads > 0 ? " full rows" : " half list"));
 }
 
 /// Size models and potentials side by side at N = 2000, skin 0.1, on relaxed packings: the BD
@@ -170,6 +197,8 @@ void sizes_random(benchmark::internal::Benchmark* b) {
 // the headline: packed kernel on relaxed packings, N = 1e3 .. 1e6
 BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing)->Name("relaxed/verlet/double")->Apply(sizes_relaxed)->ComputeStatistics("min", fastest);
 BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, random_packing_kind)->Name("random/verlet/double")->Apply(sizes_random)->ComputeStatistics("min", fastest);
+// threads inside one evaluation: 0 (serial half list), 1 and 2 threads on full rows
+BENCHMARK(BM_threaded)->Name("threaded/relaxed")->ArgsProduct({{2000, 8000, 64000, 1000000}, {0, 1, 2}})->UseRealTime()->ComputeStatistics("min", fastest);
 // what the packed kernel buys: the generic loop on the same lists
 BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, relaxed_packing, true)->Name("relaxed/verlet/double/generic")->Args({2000, skin_default})->Args({1000000, skin_default})->ComputeStatistics("min", fastest);
 BENCHMARK_TEMPLATE(BM_evaluate, double, verlet_list<3, double>, random_packing_kind, true)->Name("random/verlet/double/generic")->Args({2000, skin_default})->Args({1000000, skin_default})->ComputeStatistics("min", fastest);

@@ -28,7 +28,10 @@ inline void add_start_options(po::options_description& desc, double default_phi 
       ("dim", po::value<int>()->default_value(3), "without --input: dimension (2 or 3)")
       ("potential", po::value<std::string>()->default_value("harmonic"), "harmonic | hertzian")
       ("precision", po::value<std::string>()->default_value("double"), precision_choices)
-      ("skin", po::value<double>()->default_value(0.1), "Verlet-list skin (length units)");
+      ("skin", po::value<double>()->default_value(0.1), "Verlet-list skin (length units)")
+      ("eval-threads", po::value<int>()->default_value(0),
+       "threads inside each force evaluation, for one large system (N >= 1e5): 0 the serial kernel; "
+       "k >= 1 full rows on k threads, the same bits for any k");
 }
 
 /// --trajectory FILE --every k: multi-frame extended XYZ of a run (io/trajectory.hpp).
@@ -113,6 +116,7 @@ inline void check_start_and_minimizer(const po::variables_map& vm) {
                "max-force or balanced");
   require<double>(vm, "ftol", [](double f) { return f > 0; }, "it must be > 0");
   require<long>(vm, "max-iterations", [](long m) { return m > 0; }, "it must be > 0");
+  require<int>(vm, "eval-threads", [](int t) { return t >= 0; }, "it must be >= 0 (0: the serial kernel)");
 }
 
 /// Refuses a strain path of more than 1e8 AQS steps (--gamma-max or the cycles over --dgamma):
@@ -200,6 +204,7 @@ int with_start_scene(const po::variables_map& vm, const jampack::configuration_r
   if (!ftol && vm.count("ftol")) ftol = vm["ftol"].as<double>();
   return jampack::with_record_scene<Dim, S, Pot>(record, S(vm["skin"].as<double>()), [&](auto scene) -> int {
     auto x = jampack::positions_of<Dim>(record);
+    if (vm.count("eval-threads")) scene.set_evaluation_threads(vm["eval-threads"].as<int>());
     scene.check(x);
     if (ftol) check_reachable_tolerance(*ftol, scene, x, random_start);
     scene.check_distinct(x);  // also refuses coincident particles

@@ -20,6 +20,7 @@
 #include "neighbor/concepts.hpp"
 #include "neighbor/detail/packed_pairs.hpp"
 #include "scene/detail/packed_kernel.hpp"
+#include "scene/detail/threaded_pass.hpp"
 #include "scene/evaluation.hpp"
 #include "potential/concepts.hpp"
 
@@ -151,6 +152,19 @@ class scene {
     else return "generic";
   }
 
+  /// Threads inside one evaluation of the packed kernel (issue 17 item 4; for single large
+  /// systems, N of 10^5 and more): 0, the default, runs the half-list kernel on the caller's
+  /// thread; k >= 1 lays the list out in full rows (every pair in the rows of both its
+  /// particles) and runs it on k threads (scene/detail/threaded_pass.hpp). Results for any
+  /// k >= 1 are the same to the bit; they agree with k = 0 to round-off. Where the packed
+  /// kernel does not run (the generic loop: no SIMD, long double, all_pairs) this does nothing.
+  void set_evaluation_threads(int threads) {
+    if (threads < 0) detail::throw_invalid("evaluation threads is ", threads, "; it must be >= 0 (0: the serial kernel)");
+    m_threads = threads;
+    if constexpr (requires { m_neighbors.set_full_rows(true); }) m_neighbors.set_full_rows(threads > 0);
+  }
+  int evaluation_threads() const noexcept { return m_threads; }
+
   /// One evaluation of what `What` asks for. Forces (if asked) are written to `forces`, resized
   /// to Dim x N. Energy and virial use blocked compensated sums (core/compensated_sum.hpp; the
   /// packed kernel keeps the same blocks lane by lane, core/simd.hpp).
@@ -247,8 +261,12 @@ class scene {
     }
     if (!packed) return false;
     if constexpr (f_on) forces->setZero(dim, x.cols());
-    const detail::packed_totals t = detail::packed_pass<What, L, dim, ghosts>(m_neighbors.packed(), m_potential, m_box,
-                                                                             packed_sizes<L>(), f_on ? forces->data() : nullptr);
+    double* pf = f_on ? forces->data() : nullptr;
+    const detail::packed_totals t =
+        m_neighbors.packed().full()
+            ? detail::threaded_pass<What, L, dim, ghosts>(m_neighbors.packed(), m_potential, m_box, packed_sizes<L>(), pf,
+                                                          m_threads)
+            : detail::packed_pass<What, L, dim, ghosts>(m_neighbors.packed(), m_potential, m_box, packed_sizes<L>(), pf);
     out = evaluation_type{};
     out.energy = t.sums[0];
     out.contacts = t.contacts;
@@ -285,6 +303,7 @@ class scene {
   Potential m_potential;
   JAMPACK_NO_UNIQUE_ADDRESS Sizes m_sizes;
   JAMPACK_NO_UNIQUE_ADDRESS Neighbors m_neighbors;
+  int m_threads = 0;  // set_evaluation_threads
 };
 
 }  // namespace jampack

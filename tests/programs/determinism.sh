@@ -1,7 +1,8 @@
 # Determinism of every program: the same command gives the same bits twice (summary lines,
 # CSV and written packings; wall and CPU times aside), and jampack-jam and jampack-shear's
 # samples give the same bits at --threads 1 and 2 (its samples are independent: sample k is
-# computed from seed + k alone, whichever thread runs it).
+# computed from seed + k alone, whichever thread runs it); a shear run of one system of 2,500
+# particles gives the same bits at --eval-threads 1 and 2 (threads inside each evaluation).
 . "$(dirname "$0")/lib.sh"
 
 # run <tag> <program> <args...>: runs in folder <tag>, stdout to <tag>/summary.txt
@@ -27,6 +28,9 @@ for t in 1 2; do
   grep -v -e wall_s -e '^threads:' shears_t$t/summary.txt > shears_t$t/summary_no_time.txt
 done
 for t in 1 2; do
+  run evalt$t "$BIN/jampack-shear" --N 2500 --phi 0.7 --seed 4 --dgamma 1e-3 --gamma-max 0.005 --eval-threads $t --csv s.csv --output s.data
+done
+for t in 1 2; do
   for k in 1 2; do
     run jam_t${t}_$k "$BIN/jampack-jam" --N 32 --dim 2 --phi 0.8 --samples 2 --threads $t --dphi-min 1e-5 --eos-to 0.86 --eos-step 0.03 \
       --csv e.csv --output j.data
@@ -44,6 +48,9 @@ same_bits "jampack-shear (cyclic) twice: summary" cyclic1/summary.txt cyclic2/su
 same_bits "jampack-shear (cyclic) twice: CSV" cyclic1/s.csv cyclic2/s.csv
 same_bits "jampack-hs twice: summary" hs1/summary.txt hs2/summary.txt
 same_bits "jampack-hs twice: packing" hs1/h.data hs2/h.data
+same_bits "jampack-shear --eval-threads 1 and 2: summary" evalt1/summary.txt evalt2/summary.txt
+same_bits "jampack-shear --eval-threads 1 and 2: CSV" evalt1/s.csv evalt2/s.csv
+same_bits "jampack-shear --eval-threads 1 and 2: packing" evalt1/s.data evalt2/s.data
 same_bits "jampack-shear --samples 3 at --threads 1 and 2: summary" shears_t1/summary_no_time.txt shears_t2/summary_no_time.txt
 same_bits "jampack-shear --samples 3 at --threads 1 and 2: averaged CSV" shears_t1/a.csv shears_t2/a.csv
 for s in 0 1 2; do same_bits "jampack-shear --samples 3 at --threads 1 and 2: CSV of sample $s" shears_t1/s_$s.csv shears_t2/s_$s.csv; done

@@ -23,12 +23,14 @@ expect_fail "--ensemble is 'enthalpy'" s.csv "$SH" --N 64 --ensemble enthalpy --
 expect_fail "--every is 0" t.xyz "$SH" --N 64 --trajectory t.xyz --every 0
 expect_fail "--samples is 0" s.csv "$SH" --N 64 --samples 0 --csv s.csv
 expect_fail "--threads is -1" s.csv "$SH" --N 64 --samples 2 --threads -1 --csv s.csv
+expect_fail "--eval-threads is -1" s.csv "$SH" --N 64 --eval-threads -1 --csv s.csv
 expect_fail "--inputs 'nowhere/\*.data' matches no file" s.csv "$SH" --inputs 'nowhere/*.data' --csv s.csv
 expect_fail "--samples 2 needs random starts" s.csv "$SH" --input missing.data --samples 2 --csv s.csv
 expect_fail "--inputs gives the samples itself" s.csv "$SH" --inputs '*.data' --samples 2 --csv s.csv
 expect_fail "--steady-window is 0" s.csv "$SH" --N 64 --samples 2 --steady-window 0 --average-csv s.csv
 
 expect_fail "--samples is 0" j.data "$JAM" --N 32 --samples 0 --output j.data
+expect_fail "--eval-threads is -3" j.data "$JAM" --N 32 --eval-threads -3 --output j.data
 expect_fail "--samples is -2" j.data "$JAM" --N 32 --samples -2 --output j.data
 expect_fail "--dphi-min is 0" j.data "$JAM" --N 32 --dphi-min 0 --output j.data
 expect_fail "--final-decompress-fraction is 1" j.data "$JAM" --N 32 --final-decompress-fraction 1 --output j.data

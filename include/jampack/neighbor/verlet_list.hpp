@@ -101,7 +101,8 @@ class verlet_list {
     using measure = typename detail::packed_pairs<Dim>::measure;
     if (m_restore.valid) build_restored<Box>(range);
     const bool packed_now = m_valid && x.cols() == m_x0.cols() && m_packed_build == m_builds &&
-                            m_packed.width() == Width && m_packed.ghosts() == Ghosts && !m_images.overflowed();
+                            m_packed.width() == Width && m_packed.ghosts() == Ghosts && m_packed.full() == m_full_rows &&
+                            !m_images.overflowed();
     if (packed_now) {
       const auto b = budget(box, range);
       const matrix_t<Dim, Scalar> a = box.affine_matrix();
@@ -129,9 +130,10 @@ class verlet_list {
     }
     const bool built_now = m_packed_build != m_builds;
     if (m_images.overflowed()) return false;
-    if (m_packed_build != m_builds || m_packed.width() != Width || m_packed.ghosts() != Ghosts) {
+    if (m_packed_build != m_builds || m_packed.width() != Width || m_packed.ghosts() != Ghosts ||
+        m_packed.full() != m_full_rows) {
       m_packed.build(Width, Ghosts, static_cast<index_type>(x.cols()), m_grid.particles(), m_begin, m_neighbors,
-                     m_codes, m_images);
+                     m_codes, m_images, m_full_rows);
       // packing adds the opposite images of pairs given to their second particle: that too
       // may exceed the 255 codes
       if (m_images.overflowed()) {
@@ -152,6 +154,11 @@ class verlet_list {
   }
   detail::packed_pairs<Dim>& packed() noexcept { return m_packed; }
   const detail::packed_pairs<Dim>& packed() const noexcept { return m_packed; }
+  /// Whether the packed form lists every pair in the rows of both its particles, which the
+  /// threaded evaluation needs (scene::set_evaluation_threads); the next `prepare_packed`
+  /// repacks when this changes. Off by default: half the slots.
+  void set_full_rows(bool full) noexcept { m_full_rows = full; }
+  bool full_rows() const noexcept { return m_full_rows; }
   /// The lattice images of the ghosts, in the basis of the box's affine matrix at the build.
 
   template <class Box, class Visit>
@@ -477,6 +484,7 @@ class verlet_list {
   matrix_t<Dim, Scalar> m_a0_inv = matrix_t<Dim, Scalar>::Identity();
   // packed form, laid out from the half list on demand (m_packed_build: the build it holds)
   long m_packed_build = -1;
+  bool m_full_rows = false;
   double m_bound = -1;                  // bound on the displacement since the build (< 0: none)
   matrix_t<Dim, Scalar> m_bound_box = matrix_t<Dim, Scalar>::Identity();  // box it holds for
   std::vector<std::uint8_t> m_codes;  // image code of each half-list entry

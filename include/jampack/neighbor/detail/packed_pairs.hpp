@@ -37,6 +37,12 @@
 ///
 /// Without ghosts (the one-lane scalar backend) entries refer to real slots and the kernel takes
 /// the box's own minimum image of every separation, exactly as the generic loop does.
+///
+/// Full rows. Built with `full`, every pair is listed in the rows of both its particles (the
+/// second at the opposite image), about twice the slots: a kernel then adds forces to its own
+/// rows only and writes nothing to partners, so disjoint ranges of slices can run on threads
+/// with no shared writes, and each particle's force is summed in the order of its own row
+/// whatever the ranges (scene/detail/threaded_pass.hpp).
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -121,6 +127,8 @@ class packed_pairs {
 
   int width() const noexcept { return m_width; }
   bool ghosts() const noexcept { return m_ghosts; }
+  /// Whether every pair is in the rows of both its particles (see the file comment).
+  bool full() const noexcept { return m_full; }
   index_type rows() const noexcept { return m_rows; }
   index_type ghost_count() const noexcept { return static_cast<index_type>(m_ghost_particle.size()); }
   index_type slices() const noexcept { return m_rows / (m_width > 0 ? m_width : 1); }
@@ -138,23 +146,15 @@ class packed_pairs {
   const double* diameter_rows() const noexcept { return m_d.data(); }
 
   /// Packs the half list `begin`/`neighbors` (row i: partners j > i, `codes` their images) of
-  /// n particles, rows taken in `order`.
+  /// n particles, rows taken in `order`; with `full`, each pair in both rows.
   void build(int width, bool ghosts, index_type n, const std::vector<index_type>& order,
              const std::vector<index_type>& begin, const std::vector<index_type>& neighbors,
-             const std::vector<std::uint8_t>& codes, image_codes<Dim>& images) {
+             const std::vector<std::uint8_t>& codes, image_codes<Dim>& images, bool full = false) {
     m_width = width;
     m_ghosts = ghosts;
+    m_full = full;
     const auto un = static_cast<std::size_t>(n);
-    // 1. orientation: each pair goes to the endpoint with the shorter row so far
-    m_load.assign(un, 0);
-    m_owner_is_i.resize(neighbors.size());
-    for (index_type i : order)
-      for (index_type k = begin[static_cast<std::size_t>(i)]; k < begin[static_cast<std::size_t>(i) + 1]; ++k) {
-        const index_type j = neighbors[static_cast<std::size_t>(k)];
-        const bool to_i = m_load[static_cast<std::size_t>(i)] <= m_load[static_cast<std::size_t>(j)];
-        m_owner_is_i[static_cast<std::size_t>(k)] = to_i;
-        ++m_load[static_cast<std::size_t>(to_i ? i : j)];
-      }
+    orient(n, order, begin, neighbors);
     // 2. rows in grid order, sorted by length (longest first) within windows of 8 W
     m_rows = static_cast<index_type>((n + width - 1) / width * width);
     m_particle.assign(static_cast<std::size_t>(m_rows), -1);
@@ -177,18 +177,20 @@ class packed_pairs {
     // 3. entries of each row (partner particle and image), grouped by row
     m_entry_begin.assign(un + 1, 0);
     for (std::size_t p = 0; p < un; ++p) m_entry_begin[p + 1] = m_entry_begin[p] + m_load[p];
-    m_entry_partner.resize(neighbors.size());
-    m_entry_code.resize(neighbors.size());
+    const auto entries = static_cast<std::size_t>(m_entry_begin[un]);
+    m_entry_partner.resize(entries);
+    m_entry_code.resize(entries);
     m_fill.assign(m_entry_begin.begin(), m_entry_begin.end() - 1);
     for (index_type i = 0; i < n; ++i)
       for (index_type k = begin[static_cast<std::size_t>(i)]; k < begin[static_cast<std::size_t>(i) + 1]; ++k) {
         const index_type j = neighbors[static_cast<std::size_t>(k)];
         const std::uint8_t c = codes.empty() ? std::uint8_t(0) : codes[static_cast<std::size_t>(k)];
-        if (m_owner_is_i[static_cast<std::size_t>(k)]) {
+        if (full || m_owner_is_i[static_cast<std::size_t>(k)]) {
           const auto e = static_cast<std::size_t>(m_fill[static_cast<std::size_t>(i)]++);
           m_entry_partner[e] = j;
           m_entry_code[e] = c;
-        } else {
+        }
+        if (full || !m_owner_is_i[static_cast<std::size_t>(k)]) {
           // the row of j sees i at the opposite image: x_j - x_i + A n = x_j - (x_i + A (-n))
           const auto e = static_cast<std::size_t>(m_fill[static_cast<std::size_t>(j)]++);
           m_entry_partner[e] = i;
@@ -199,7 +201,7 @@ class packed_pairs {
     m_ghost_particle.clear();
     m_ghost_code.clear();
     m_ghost_keys.clear();
-    m_entry_slot.resize(neighbors.size());
+    m_entry_slot.resize(entries);
     for (std::size_t e = 0; e < m_entry_partner.size(); ++e) {
       const index_type q = m_entry_partner[e];
       m_entry_slot[e] = m_slot[static_cast<std::size_t>(q)];
@@ -249,6 +251,30 @@ class packed_pairs {
 
   /// Columns the kernel prefetches ahead (their rows are far apart in memory at large N).
   static constexpr int prefetch_distance = 16;
+
+ private:
+  /// Step 1 of `build`, the row lengths (m_load): in full rows every pair counts for both its
+  /// particles; otherwise each pair goes to the endpoint with the shorter row so far
+  /// (m_owner_is_i).
+  void orient(index_type n, const std::vector<index_type>& order, const std::vector<index_type>& begin,
+              const std::vector<index_type>& neighbors) {
+    m_load.assign(static_cast<std::size_t>(n), 0);
+    m_owner_is_i.resize(neighbors.size());
+    for (index_type i : order)
+      for (index_type k = begin[static_cast<std::size_t>(i)]; k < begin[static_cast<std::size_t>(i) + 1]; ++k) {
+        const index_type j = neighbors[static_cast<std::size_t>(k)];
+        if (m_full) {
+          ++m_load[static_cast<std::size_t>(i)];
+          ++m_load[static_cast<std::size_t>(j)];
+          continue;
+        }
+        const bool to_i = m_load[static_cast<std::size_t>(i)] <= m_load[static_cast<std::size_t>(j)];
+        m_owner_is_i[static_cast<std::size_t>(k)] = to_i;
+        ++m_load[static_cast<std::size_t>(to_i ? i : j)];
+      }
+  }
+
+ public:
 
   /// Writes what stays fixed until the next build: the w column of every row (`tag(i)`, the
   /// size class of particle i, and the force offset), the positions of the padding rows and,
@@ -382,6 +408,7 @@ class packed_pairs {
  private:
   int m_width = 0;
   bool m_ghosts = false;
+  bool m_full = false;
   index_type m_rows = 0;
   std::vector<index_type> m_particle;         // slot -> particle
   std::vector<index_type> m_slot;             // particle -> slot

@@ -83,9 +83,14 @@ struct particle_pair_sizes {
 /// Without ghosts (one lane, the portable backend) the separation takes the box's own minimum
 /// image and r^2 its squaredNorm, which makes the result agree with the generic loop to the bit
 /// pair by pair.
-template <unsigned What, class L, int Dim, bool Ghosts, class Potential, class Box, class Sizes>
-packed_totals packed_pass(const packed_pairs<Dim>& pk, const Potential& potential, const Box& box, const Sizes& sizes,
-                          double* forces) {
+///
+/// `packed_slices` is the pass over slices [s_begin, s_end) (`packed_pass`: all of them). With
+/// `Full`, for a list of full rows (packed_pairs::full), forces go to the slices' own rows and
+/// never to partners, and every pair is met twice: the sums returned (energy, virial,
+/// contacts) count each pair twice.
+template <unsigned What, class L, int Dim, bool Ghosts, bool Full, class Potential, class Box, class Sizes>
+packed_totals packed_slices(const packed_pairs<Dim>& pk, const Potential& potential, const Box& box, const Sizes& sizes,
+                            double* forces, index_type s_begin, index_type s_end) {
   static_assert(Ghosts || L::width == 1, "only the one-lane backend takes minimum images in the loop");
   using vec = typename L::vec;
   using tag = typename L::tag;
@@ -101,15 +106,14 @@ packed_totals packed_pass(const packed_pairs<Dim>& pk, const Potential& potentia
   // Forces on partners go out `defer` columns late: each partner update is a load and a store
   // on the caller's matrix, and a partner met again a column later would otherwise wait for
   // the whole arithmetic of the previous column before its load could read the stored value.
-  constexpr int defer = W > 1 ? 4 : 1;
+  constexpr int defer = W > 1 && !Full ? 4 : 1;
   [[maybe_unused]] tag ring_w[defer];
   [[maybe_unused]] vec ring_x[defer], ring_y[defer], ring_z[defer];
   [[maybe_unused]] long queued = 0;
   const double* xr = pk.position_rows();
   const index_type* first = pk.slice_begin();
   const std::int32_t* columns = pk.columns();
-  const index_type n_slices = pk.slices();
-  for (index_type s = 0; s < n_slices; ++s) {
+  for (index_type s = s_begin; s < s_end; ++s) {
     vec xi, yi, zi;
     tag wi;
     L::load_rows(xr + 4 * W * static_cast<std::ptrdiff_t>(s), xi, yi, zi, wi);
@@ -157,7 +161,9 @@ packed_totals packed_pass(const packed_pairs<Dim>& pk, const Potential& potentia
           fxi = fxi + gx;
           fyi = fyi + gy;
           if constexpr (Dim == 3) fzi = fzi + gz;
-          if constexpr (defer == 1) {
+          if constexpr (Full) {
+            // the partner's row holds the same pair: its force is summed there
+          } else if constexpr (defer == 1) {
             L::template sub_at<Dim>(forces, tj, gx, gy, gz);
           } else {
             const int q = static_cast<int>(queued++ % defer);
@@ -194,6 +200,12 @@ packed_totals packed_pass(const packed_pairs<Dim>& pk, const Potential& potentia
   acc.value(out.sums);
   out.contacts = static_cast<index_type>(contacts);
   return out;
+}
+
+template <unsigned What, class L, int Dim, bool Ghosts, class Potential, class Box, class Sizes>
+packed_totals packed_pass(const packed_pairs<Dim>& pk, const Potential& potential, const Box& box, const Sizes& sizes,
+                          double* forces) {
+  return packed_slices<What, L, Dim, Ghosts, false>(pk, potential, box, sizes, forces, 0, pk.slices());
 }
 
 }  // namespace detail
