@@ -7,20 +7,37 @@ in P between the two scanned pressures around P_s^CV (the steady-state EOS is cl
 P_s = P_0 (phi_s / phi_c - 1); interpolating in log P instead moves phi_s^CP by up to 4e-3
 between the scan's pressures 3e-3 and 1e-2, so the scan must be dense where it is compared).
 
-usage: analyze_fig3a.py CV_DIR CP_DIR [plot.png]     (markdown on stdout)
+usage: analyze_fig3a.py CV_DIR CP [plot.png]     (markdown on stdout)
+
+CP is the constant-pressure scan's folder (its per-run CSVs), or the table_s1.csv that
+analyze_table_s1.py wrote from it (P, phi_s, phi_s_sem per pressure: what docs/data keeps).
 """
+import csv
+import os
 import sys
 
 import numpy as np
 from analyze_table_s1 import load, steady
 
 
+def constant_pressure_eos(source):
+    """[(P, phi_s, phi_s sem)] of the constant-pressure scan, from its runs or its table_s1.csv."""
+    if os.path.isfile(source):
+        with open(source) as f:
+            rows = [(float(r["P"]), float(r["phi_s"]), float(r["phi_s_sem"])) for r in csv.DictReader(f)
+                    if int(r["samples"]) >= 2]
+        return sorted(rows)
+    cp = load(source)
+    return [(p, s["phi"], s["phi_sem"]) for p, s in ((p, steady(cp[p])) for p in cp if len(cp[p]) >= 2)]
+
+
 def main():
     cv = load(sys.argv[1], prefix="cv", control="phi")
-    cp = load(sys.argv[2])
-    cps = [(p, steady(cp[p])) for p in cp if len(cp[p]) >= 2]
-    pressures = np.array([p for p, _ in cps])
-    phis = np.array([s["phi"] for _, s in cps])
+    cps = constant_pressure_eos(sys.argv[2])
+    if len(cps) < 2:
+        sys.exit(f"analyze_fig3a.py: {sys.argv[2]} holds fewer than two constant-pressure steady states")
+    pressures = np.array([p for p, _, _ in cps])
+    phis = np.array([f for _, f, _ in cps])
     print("| phi (CV) | samples | P_s^CV (<P>, last 0.2) | drift of <P> | phi_s^CP at P_s^CV | phi - phi_s^CP | within 1e-3 |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     rows = []
@@ -40,7 +57,7 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(5, 4))
-        ax.errorbar(phis, [p for p, _ in cps], xerr=[s["phi_sem"] for _, s in cps], fmt="o", color="C2", label="constant pressure")
+        ax.errorbar(phis, pressures, xerr=[e for _, _, e in cps], fmt="o", color="C2", label="constant pressure")
         if rows:
             f, p, e = np.array(rows).T
             ax.errorbar(f, p, yerr=e, fmt="s", color="C3", label="constant volume")
