@@ -161,7 +161,7 @@ class scene {
   void set_evaluation_threads(int threads) {
     if (threads < 0) detail::throw_invalid("evaluation threads is ", threads, "; it must be >= 0 (0: the serial kernel)");
     m_threads = threads;
-    if constexpr (requires { m_neighbors.set_full_rows(true); }) m_neighbors.set_full_rows(threads > 0);
+    if constexpr (requires { m_neighbors.set_threads(1); }) m_neighbors.set_threads(threads);
   }
   int evaluation_threads() const noexcept { return m_threads; }
 

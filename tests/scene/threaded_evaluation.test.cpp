@@ -2,9 +2,9 @@
 // - the full-row kernel computes the generic loop's physics (energy, every force, the virial,
 //   the contact count) to round-off, for bidisperse and polydisperse harmonic spheres, Hertzian
 //   pairs, 2D and 3D, across shear steps, random moves and volume changes;
-// - its results on 1, 2, 3 and 5 threads are the same to the bit, and a FIRE relaxation on 2
-//   threads retraces the one on 1 thread step for step (same evaluations, same final
-//   positions to the bit);
+// - its results on 1, 2, 3 and 5 threads are the same to the bit, so are the rebuild decisions
+//   of positions loaded into the rows on 2 threads, and a FIRE relaxation on 2 threads
+//   retraces the one on 1 thread step for step (same evaluations, same final positions);
 // - switching back to 0 threads repacks the half list and gives its very bits again;
 // - a negative thread count is refused, naming the value.
 // Built twice by CMake, like packed_kernel.test.cpp: portable (one lane, the packed layout
@@ -95,6 +95,33 @@ void check_physics_and_bits() {
 TEST_CASE_TEMPLATE("threaded evaluation equals the generic loop and gives the same bits on 1, 2, 3 and 5 threads",
                    Case, lee_case<2>, lee_case<3>, lee_case<3, sizes_kind::pd>, lee_case<3, sizes_kind::bd, hertzian>) {
   check_physics_and_bits<Case>();
+}
+
+TEST_CASE("rows loaded on 1 and 2 threads (N = 40,000) give the same bits and the same rebuilds in lockstep") {
+  using Case = lee_case<3>;
+  fixture<Case> a(40000, 0.72, 17, 0.1), b(40000, 0.72, 17, 0.1);
+  a.scene.set_evaluation_threads(1);
+  b.scene.set_evaluation_threads(2);
+  require_generic_physics(a.scene, a.x);  // both lists built from the same positions
+  require_generic_physics(b.scene, b.x);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> kick(0, 0.006);
+  for (int round = 0; round < 8; ++round) {  // small moves add up past half the skin: bound, exact test, rebuild
+    CAPTURE(round);
+    for (Eigen::Index i = 0; i < a.x.cols(); ++i)
+      for (int k = 0; k < 3; ++k) a.x(k, i) += kick(rng);
+    if (round == 5) affine_shear(a.scene.box(), a.x, 0.002);  // another box: measured against the build
+    b.x = a.x;
+    b.scene.box() = a.scene.box();
+    const auto [ea, fa] = evaluate_all(a.scene, a.x);
+    const auto [eb, fb] = evaluate_all(b.scene, b.x);
+    CHECK(eb.energy == ea.energy);
+    CHECK(eb.virial == ea.virial);
+    CHECK(fb == fa);
+    CHECK(b.scene.neighbors().builds() == a.scene.neighbors().builds());
+  }
+  CHECK(a.scene.neighbors().builds() > 1);  // the moves did force rebuilds
+  require_generic_physics(b.scene, b.x);
 }
 
 TEST_CASE("a FIRE relaxation on 2 evaluation threads retraces the one on 1 thread to the bit") {

@@ -101,14 +101,15 @@ class verlet_list {
     using measure = typename detail::packed_pairs<Dim>::measure;
     if (m_restore.valid) build_restored<Box>(range);
     const bool packed_now = m_valid && x.cols() == m_x0.cols() && m_packed_build == m_builds &&
-                            m_packed.width() == Width && m_packed.ghosts() == Ghosts && m_packed.full() == m_full_rows &&
+                            m_packed.width() == Width && m_packed.ghosts() == Ghosts && m_packed.full() == full_rows() &&
                             !m_images.overflowed();
     if (packed_now) {
       const auto b = budget(box, range);
       const matrix_t<Dim, Scalar> a = box.affine_matrix();
       if (b.room >= 0) {
         if (m_bound >= 0 && a == m_bound_box) {
-          m_bound += sqrt(m_packed.load(x, box, m_images.images(), measure::since_load));
+          m_bound += sqrt(m_packed.load(x, box, m_images.images(), measure::since_load, nullptr,
+                                        matrix_t<Dim, double>::Identity(), true, m_threads));
           if (m_bound <= b.room) return true;
           const double u2 = max_displacement2(x, b);
           if (u2 <= b.room * b.room) {
@@ -116,7 +117,8 @@ class verlet_list {
             return true;
           }
         } else {
-          const double u2 = m_packed.load(x, box, m_images.images(), measure::since_build, &m_x0, b.deformation, b.same_box);
+          const double u2 = m_packed.load(x, box, m_images.images(), measure::since_build, &m_x0, b.deformation,
+                                          b.same_box, m_threads);
           if (u2 <= b.room * b.room) {
             m_bound = sqrt(u2);
             m_bound_box = a;
@@ -131,9 +133,9 @@ class verlet_list {
     const bool built_now = m_packed_build != m_builds;
     if (m_images.overflowed()) return false;
     if (m_packed_build != m_builds || m_packed.width() != Width || m_packed.ghosts() != Ghosts ||
-        m_packed.full() != m_full_rows) {
+        m_packed.full() != full_rows()) {
       m_packed.build(Width, Ghosts, static_cast<index_type>(x.cols()), m_grid.particles(), m_begin, m_neighbors,
-                     m_codes, m_images, m_full_rows);
+                     m_codes, m_images, full_rows());
       // packing adds the opposite images of pairs given to their second particle: that too
       // may exceed the 255 codes
       if (m_images.overflowed()) {
@@ -143,7 +145,8 @@ class verlet_list {
       m_packed.write_tags(tag, diameter);
       m_packed_build = m_builds;
     }
-    m_packed.load(x, box, m_images.images());
+    m_packed.load(x, box, m_images.images(), measure::nothing, nullptr, matrix_t<Dim, double>::Identity(), true,
+                  m_threads);
     // a list built from x has moved by nothing yet; one taken over from `prepare` gets measured
     m_bound = -1;
     if (built_now && x == m_x0) {
@@ -154,11 +157,13 @@ class verlet_list {
   }
   detail::packed_pairs<Dim>& packed() noexcept { return m_packed; }
   const detail::packed_pairs<Dim>& packed() const noexcept { return m_packed; }
-  /// Whether the packed form lists every pair in the rows of both its particles, which the
-  /// threaded evaluation needs (scene::set_evaluation_threads); the next `prepare_packed`
-  /// repacks when this changes. Off by default: half the slots.
-  void set_full_rows(bool full) noexcept { m_full_rows = full; }
-  bool full_rows() const noexcept { return m_full_rows; }
+  /// Threads of the packed form (scene::set_evaluation_threads): with k >= 1 it lists every
+  /// pair in the rows of both its particles (full rows, which the threaded kernel needs; the
+  /// next `prepare_packed` repacks when this changes) and loads the positions into its rows on
+  /// k threads. 0, the default: half the slots, one thread.
+  void set_threads(int k) noexcept { m_threads = k > 0 ? k : 0; }
+  int threads() const noexcept { return m_threads; }
+  bool full_rows() const noexcept { return m_threads > 0; }
   /// The lattice images of the ghosts, in the basis of the box's affine matrix at the build.
 
   template <class Box, class Visit>
@@ -484,7 +489,7 @@ class verlet_list {
   matrix_t<Dim, Scalar> m_a0_inv = matrix_t<Dim, Scalar>::Identity();
   // packed form, laid out from the half list on demand (m_packed_build: the build it holds)
   long m_packed_build = -1;
-  bool m_full_rows = false;
+  int m_threads = 0;  // set_threads
   double m_bound = -1;                  // bound on the displacement since the build (< 0: none)
   matrix_t<Dim, Scalar> m_bound_box = matrix_t<Dim, Scalar>::Identity();  // box it holds for
   std::vector<std::uint8_t> m_codes;  // image code of each half-list entry

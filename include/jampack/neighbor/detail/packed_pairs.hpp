@@ -53,6 +53,7 @@
 #include <cstring>
 #include <memory>
 #include <new>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -328,22 +329,53 @@ class packed_pairs {
   /// Fills the position rows from x and the ghosts from the current box (write_tags first), and
   /// returns the displacement that `what` asks for (0 for nothing). With since_build, F is
   /// `deformation` (the identity when `same_box`). Either is the Verlet rebuild test, or its
-  /// cheap bound, done in the same pass over x.
+  /// cheap bound, done in the same pass over x. The real rows are filled on `threads` threads
+  /// in contiguous ranges where there are enough of them (a maximum does not depend on the
+  /// order it is taken in, so neither does the result).
   template <class Box>
   double load(const positions_t<Dim, double>& x, const Box& box, const std::vector<std::array<long long, Dim>>& images,
               measure what = measure::nothing, const positions_t<Dim, double>* x0 = nullptr,
-              const matrix_t<Dim, double>& deformation = matrix_t<Dim, double>::Identity(), bool same_box = true) {
+              const matrix_t<Dim, double>& deformation = matrix_t<Dim, double>::Identity(), bool same_box = true,
+              int threads = 1) {
+    double delta2 = 0;
+    const index_type t = threads > 1 && m_n >= 2 * load_rows_per_thread ? static_cast<index_type>(threads) : 1;
+    if (t == 1) {
+      delta2 = load_rows(0, m_n, x, what, x0, deformation, same_box);
+    } else {
+      std::vector<double> part(static_cast<std::size_t>(t), 0.0);
+      {
+        std::vector<std::jthread> pool;
+        for (index_type k = 1; k < t; ++k)
+          pool.emplace_back([&, k] {
+            part[static_cast<std::size_t>(k)] = load_rows(m_n * k / t, m_n * (k + 1) / t, x, what, x0, deformation, same_box);
+          });
+        part[0] = load_rows(0, m_n / t, x, what, x0, deformation, same_box);
+      }
+      for (double d : part) delta2 = d > delta2 ? d : delta2;
+    }
+    load_ghosts(x, box, images);
+    return delta2;
+  }
+
+  /// Rows below which `load` stays on one thread.
+  static constexpr index_type load_rows_per_thread = 16384;
+
+ private:
+  /// `load`'s pass over the real rows [s0, s1): copies x into them and returns what `what`
+  /// measures over them.
+  double load_rows(index_type s0, index_type s1, const positions_t<Dim, double>& x, measure what,
+                   const positions_t<Dim, double>* x0, const matrix_t<Dim, double>& deformation, bool same_box) {
     double* xr = m_x.data();
     const double* px = x.data();
     const index_type* particle = m_particle.data();
     double delta2 = 0;
     if (what == measure::nothing) {
-      for (index_type s = 0; s < m_n; ++s) {
+      for (index_type s = s0; s < s1; ++s) {
         const double* xp = px + Dim * static_cast<std::ptrdiff_t>(particle[s]);
         for (int a = 0; a < Dim; ++a) xr[4 * s + a] = xp[a];
       }
     } else if (what == measure::since_load) {
-      for (index_type s = 0; s < m_n; ++s) {
+      for (index_type s = s0; s < s1; ++s) {
         const double* xp = px + Dim * static_cast<std::ptrdiff_t>(particle[s]);
         double u2 = 0;
         for (int a = 0; a < Dim; ++a) {
@@ -355,7 +387,7 @@ class packed_pairs {
       }
     } else if (same_box) {
       const double* p0 = x0->data();
-      for (index_type s = 0; s < m_n; ++s) {
+      for (index_type s = s0; s < s1; ++s) {
         const std::ptrdiff_t o = Dim * static_cast<std::ptrdiff_t>(particle[s]);
         double u2 = 0;
         for (int a = 0; a < Dim; ++a) {
@@ -368,7 +400,7 @@ class packed_pairs {
       }
     } else {
       const double* p0 = x0->data();
-      for (index_type s = 0; s < m_n; ++s) {
+      for (index_type s = s0; s < s1; ++s) {
         const std::ptrdiff_t o = Dim * static_cast<std::ptrdiff_t>(particle[s]);
         double u2 = 0;
         for (int a = 0; a < Dim; ++a) {
@@ -381,6 +413,14 @@ class packed_pairs {
         delta2 = u2 > delta2 ? u2 : delta2;
       }
     }
+    return delta2;
+  }
+
+  /// `load`'s ghost rows: the particles' positions shifted by their images in the current box.
+  template <class Box>
+  void load_ghosts(const positions_t<Dim, double>& x, const Box& box, const std::vector<std::array<long long, Dim>>& images) {
+    double* xr = m_x.data();
+    const double* px = x.data();
     if (!m_ghost_particle.empty()) {
       // shifts of the images met, in the current reduced cell (see the file comment)
       matrix_t<Dim, double> h;
@@ -402,10 +442,8 @@ class packed_pairs {
         if constexpr (Dim == 3) row[2] = xp[2] + s[2];
       }
     }
-    return delta2;
   }
 
- private:
   int m_width = 0;
   bool m_ghosts = false;
   bool m_full = false;
