@@ -276,7 +276,6 @@ class packed_pairs {
   }
 
  public:
-
   /// Writes what stays fixed until the next build: the w column of every row (`tag(i)`, the
   /// size class of particle i, and the force offset), the positions of the padding rows and,
   /// unless `diameter` is `no_diameters`, the table of row diameters (`diameter(i)` for the
