@@ -156,14 +156,18 @@ class scene {
   /// systems, N of 10^5 and more): 0, the default, runs the half-list kernel on the caller's
   /// thread; k >= 1 lays the list out in full rows (every pair in the rows of both its
   /// particles) and runs it on k threads (scene/detail/threaded_pass.hpp). Results for any
-  /// k >= 1 are the same to the bit; they agree with k = 0 to round-off. Where the packed
-  /// kernel does not run (the generic loop: no SIMD, long double, all_pairs) this does nothing.
+  /// k >= 1 are the same to the bit; they agree with k = 0 to round-off. The count is kept by
+  /// the neighbor list (verlet_list::set_threads), so a scene holds no byte for it; where the
+  /// packed kernel does not run (the generic loop: no SIMD, long double, cell lists, all
+  /// pairs) this does nothing and evaluation_threads() stays 0.
   void set_evaluation_threads(int threads) {
     if (threads < 0) detail::throw_invalid("evaluation threads is ", threads, "; it must be >= 0 (0: the serial kernel)");
-    m_threads = threads;
-    if constexpr (requires { m_neighbors.set_threads(1); }) m_neighbors.set_threads(threads);
+    if constexpr (packed_kernel && requires { m_neighbors.set_threads(1); }) m_neighbors.set_threads(threads);
   }
-  int evaluation_threads() const noexcept { return m_threads; }
+  int evaluation_threads() const noexcept {
+    if constexpr (packed_kernel && requires { m_neighbors.threads(); }) return m_neighbors.threads();
+    else return 0;
+  }
 
   /// One evaluation of what `What` asks for. Forces (if asked) are written to `forces`, resized
   /// to Dim x N. Energy and virial use blocked compensated sums (core/compensated_sum.hpp; the
@@ -265,7 +269,7 @@ class scene {
     const detail::packed_totals t =
         m_neighbors.packed().full()
             ? detail::threaded_pass<What, L, dim, ghosts>(m_neighbors.packed(), m_potential, m_box, packed_sizes<L>(), pf,
-                                                          m_threads)
+                                                          evaluation_threads())
             : detail::packed_pass<What, L, dim, ghosts>(m_neighbors.packed(), m_potential, m_box, packed_sizes<L>(), pf);
     out = evaluation_type{};
     out.energy = t.sums[0];
@@ -303,7 +307,6 @@ class scene {
   Potential m_potential;
   JAMPACK_NO_UNIQUE_ADDRESS Sizes m_sizes;
   JAMPACK_NO_UNIQUE_ADDRESS Neighbors m_neighbors;
-  int m_threads = 0;  // set_evaluation_threads
 };
 
 }  // namespace jampack
