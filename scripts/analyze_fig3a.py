@@ -7,10 +7,11 @@ in P between the two scanned pressures around P_s^CV (the steady-state EOS is cl
 P_s = P_0 (phi_s / phi_c - 1); interpolating in log P instead moves phi_s^CP by up to 4e-3
 between the scan's pressures 3e-3 and 1e-2, so the scan must be dense where it is compared).
 
-usage: analyze_fig3a.py CV_DIR CP [plot.png]     (markdown on stdout)
+usage: analyze_fig3a.py CV_DIR CP[,CP...] [plot.png]     (markdown on stdout)
 
-CP is the constant-pressure scan's folder (its per-run CSVs), or the table_s1.csv that
-analyze_table_s1.py wrote from it (P, phi_s, phi_s_sem per pressure: what docs/data keeps).
+Each CP is a constant-pressure scan's folder (its per-run CSVs), or the table_s1.csv that
+analyze_table_s1.py wrote from one (P, phi_s, phi_s_sem per pressure: what docs/data keeps);
+several, separated by commas, are merged (a pressure found twice is an error).
 """
 import csv
 import os
@@ -20,15 +21,21 @@ import numpy as np
 from analyze_table_s1 import load, steady
 
 
-def constant_pressure_eos(source):
-    """[(P, phi_s, phi_s sem)] of the constant-pressure scan, from its runs or its table_s1.csv."""
-    if os.path.isfile(source):
-        with open(source) as f:
-            rows = [(float(r["P"]), float(r["phi_s"]), float(r["phi_s_sem"])) for r in csv.DictReader(f)
-                    if int(r["samples"]) >= 2]
-        return sorted(rows)
-    cp = load(source)
-    return [(p, s["phi"], s["phi_sem"]) for p, s in ((p, steady(cp[p])) for p in cp if len(cp[p]) >= 2)]
+def constant_pressure_eos(sources):
+    """[(P, phi_s, phi_s sem)] of the constant-pressure scans, from their runs or table_s1.csv."""
+    rows = []
+    for source in sources.split(","):
+        if os.path.isfile(source):
+            with open(source) as f:
+                rows += [(float(r["P"]), float(r["phi_s"]), float(r["phi_s_sem"])) for r in csv.DictReader(f)
+                         if int(r["samples"]) >= 2]
+        else:
+            cp = load(source)
+            rows += [(p, s["phi"], s["phi_sem"]) for p, s in ((p, steady(cp[p])) for p in cp if len(cp[p]) >= 2)]
+    pressures = [p for p, _, _ in rows]
+    if len(set(pressures)) != len(pressures):
+        sys.exit(f"analyze_fig3a.py: a pressure appears in more than one of {sources}")
+    return sorted(rows)
 
 
 def main():
