@@ -16,6 +16,7 @@
 #include <string>
 
 #include "support/cases.hpp"
+#include "support/packed_physics.hpp"
 
 using namespace jt;
 
@@ -39,25 +40,6 @@ using pd_power = lee_case<Dim, sizes_kind::pd, power_law_2_7>;
 template <int Dim>
 using pd_power_7_2 = lee_case<Dim, sizes_kind::pd, power_law_7_2>;  // 7/2 at compile time
 
-/// Largest difference between the two loops, each against its own scale: eps times the box
-/// length (ghost images and rounded nearest images both lose an ulp of L per separation) times
-/// the sum of pair force magnitudes that enter the quantity.
-template <class Scene, class X>
-void require_same_physics(Scene& scene, const X& x) {
-  using S = double;
-  positions_t<Scene::dim, S> fp, fg;
-  const auto ep = scene.template compute<want_all>(x, &fp);
-  const auto eg = scene.template compute_generic<want_all>(x, &fg);
-  const S eps = std::numeric_limits<S>::epsilon();
-  const S length = scene.box().lengths().maxCoeff();
-  const S fscale = fg.cwiseAbs().sum() + 1;
-  REQUIRE(eg.contacts > 0);
-  CHECK(ep.contacts == eg.contacts);
-  CHECK(std::abs(ep.energy - eg.energy) <= 64 * eps * (std::abs(eg.energy) + length * fscale));
-  CHECK((fp - fg).cwiseAbs().maxCoeff() <= 64 * eps * length * (1 + fg.cwiseAbs().maxCoeff()) * 12);
-  CHECK((ep.virial - eg.virial).cwiseAbs().maxCoeff() <= 64 * eps * length * length * fscale);
-}
-
 template <class Case>
 void check_strain_series() {
   using S = double;
@@ -68,7 +50,7 @@ void check_strain_series() {
   for (S strain : {0.0, 0.3, 0.49, 0.51, 7.3}) {
     CAPTURE(strain);
     fixture<Case> fx(n, 0.75, 11, strain);
-    require_same_physics(fx.scene, fx.x);
+    require_generic_loop_physics(fx.scene, fx.x);
   }
 }
 
@@ -85,7 +67,7 @@ void check_moves_shear_and_volume() {
       for (int k = 0; k < Dim; ++k) fx.x(k, i) += kick(rng);  // some beyond half the skin
     affine_shear(fx.scene.box(), fx.x, S(0.07));              // crosses the tilt flip twice
     if (round % 3 == 2) affine_scale(fx.scene.box(), fx.x, S(round % 2 ? 1.01 : 0.985));
-    require_same_physics(fx.scene, fx.x);
+    require_generic_loop_physics(fx.scene, fx.x);
   }
 }
 
@@ -111,10 +93,10 @@ TEST_CASE_TEMPLATE("packed kernel follows random moves, shear steps and volume c
 
 TEST_CASE("polydisperse packed kernel follows a swap of two diameters (the list's row diameters are rewritten)") {
   fixture<pd_case<3>> fx(400, 0.75, 13);
-  require_same_physics(fx.scene, fx.x);
+  require_generic_loop_physics(fx.scene, fx.x);
   const auto& d = fx.scene.dispersity().diameters();
   const auto big = std::max_element(d.begin(), d.end()) - d.begin();
   const auto small = std::min_element(d.begin(), d.end()) - d.begin();
   fx.scene.mutable_dispersity().swap(big, small);
-  require_same_physics(fx.scene, fx.x);
+  require_generic_loop_physics(fx.scene, fx.x);
 }

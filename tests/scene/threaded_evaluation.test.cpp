@@ -18,6 +18,7 @@
 #include <string>
 
 #include "support/cases.hpp"
+#include "support/packed_physics.hpp"
 
 using namespace jt;
 
@@ -35,23 +36,6 @@ auto evaluate_all(Scene& scene, const X& x) {
   positions_t<Scene::dim, double> f;
   const auto e = scene.template compute<want_all>(x, &f);
   return std::pair{e, f};
-}
-
-/// The threaded kernel against the generic loop, each against its own scale (as in
-/// packed_kernel.test.cpp: eps times the box length times the force magnitudes involved).
-template <class Scene, class X>
-void require_generic_physics(Scene& scene, const X& x) {
-  const auto [ep, fp] = evaluate_all(scene, x);
-  positions_t<Scene::dim, double> fg;
-  const auto eg = scene.template compute_generic<want_all>(x, &fg);
-  const double eps = std::numeric_limits<double>::epsilon();
-  const double length = scene.box().lengths().maxCoeff();
-  const double fscale = fg.cwiseAbs().sum() + 1;
-  REQUIRE(eg.contacts > 0);
-  CHECK(ep.contacts == eg.contacts);
-  CHECK(std::abs(ep.energy - eg.energy) <= 64 * eps * (std::abs(eg.energy) + length * fscale));
-  CHECK((fp - fg).cwiseAbs().maxCoeff() <= 64 * eps * length * (1 + fg.cwiseAbs().maxCoeff()) * 12);
-  CHECK((ep.virial - eg.virial).cwiseAbs().maxCoeff() <= 64 * eps * length * length * fscale);
 }
 
 template <class Scene, class X>
@@ -74,7 +58,7 @@ void check_physics_and_bits() {
   constexpr int Dim = Case::dim;
   fixture<Case> fx(many<Dim>, 0.72, 5, 0.2);
   fx.scene.set_evaluation_threads(2);
-  require_generic_physics(fx.scene, fx.x);
+  require_generic_loop_physics(fx.scene, fx.x);
   require_same_bits_on_any_thread_count(fx.scene, fx.x);
   std::mt19937_64 rng(3);
   std::normal_distribution<double> kick(0, 0.02);
@@ -85,7 +69,7 @@ void check_physics_and_bits() {
     affine_shear(fx.scene.box(), fx.x, 0.07);                 // crosses the tilt flip
     if (round % 3 == 2) affine_scale(fx.scene.box(), fx.x, round % 2 ? 1.01 : 0.985);
     fx.scene.set_evaluation_threads(2);
-    require_generic_physics(fx.scene, fx.x);
+    require_generic_loop_physics(fx.scene, fx.x);
   }
   require_same_bits_on_any_thread_count(fx.scene, fx.x);
 }
@@ -102,8 +86,8 @@ TEST_CASE("rows loaded on 1 and 2 threads (N = 40,000) give the same bits and th
   fixture<Case> a(40000, 0.72, 17, 0.1), b(40000, 0.72, 17, 0.1);
   a.scene.set_evaluation_threads(1);
   b.scene.set_evaluation_threads(2);
-  require_generic_physics(a.scene, a.x);  // both lists built from the same positions
-  require_generic_physics(b.scene, b.x);
+  require_generic_loop_physics(a.scene, a.x);  // both lists built from the same positions
+  require_generic_loop_physics(b.scene, b.x);
   std::mt19937_64 rng(5);
   std::normal_distribution<double> kick(0, 0.006);
   for (int round = 0; round < 8; ++round) {  // small moves add up past half the skin: bound, exact test, rebuild
@@ -121,7 +105,7 @@ TEST_CASE("rows loaded on 1 and 2 threads (N = 40,000) give the same bits and th
     CHECK(b.scene.neighbors().builds() == a.scene.neighbors().builds());
   }
   CHECK(a.scene.neighbors().builds() > 1);  // the moves did force rebuilds
-  require_generic_physics(b.scene, b.x);
+  require_generic_loop_physics(b.scene, b.x);
 }
 
 TEST_CASE("a FIRE relaxation on 2 evaluation threads retraces the one on 1 thread to the bit") {
