@@ -27,6 +27,7 @@
 # rows and the gamma_max scan (S12) have no target yet.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/lib/summary.sh
 target=${1:?usage: scripts/reproduce.sh table-s1|fig2|s4|fig3a|s2|fig1|phi-j|all [--scale smoke|quick|paper] [--jobs J]}
 shift
 scale=quick
@@ -66,14 +67,11 @@ fig3a() {
   $py scripts/analyze_fig3a.py "$dir" "$root/table-s1" "$dir/fig3a.png" | tee "$dir/fig3a.md"
 }
 
-# once <summary.txt> cmd...: runs cmd with stdout to the summary unless it exists; the summary
-# appears whole when cmd ends (an unfinished one is rerun next time)
+# once <summary.txt> cmd...: runs cmd with stdout to the summary unless a finished one exists;
+# the summary appears whole when cmd ends (an unfinished or interrupted one is rerun next time)
 once() {
-  local txt=$1
-  shift
-  [ -s "$txt" ] && return 0
-  "$@" > "$txt.partial" || true
-  mv "$txt.partial" "$txt"
+  summary_done "$1" && return 0
+  summary_run "$@" || echo "reproduce.sh: $1 interrupted, no summary (rerun to run it again)"
 }
 
 s2() {

@@ -12,11 +12,13 @@
 #   PREPARE=random: the values are ignored (one run per sample, the SI's random start)
 # FIRE, max |f| < 1e-14 at every density (the programs' defaults). One summary (.txt) and the
 # packing at phi_J (.data) per run, written when the run ends; a run whose .txt exists is
-# skipped, so a scan resumes where it stopped and sample ranges split across sessions (SEED, SAMPLES).
+# skipped, so a scan resumes where it stopped and sample ranges split across sessions (SEED, SAMPLES);
+# a run stopped by a signal leaves no .txt and runs again (scripts/lib/summary.sh).
 #   N=500 SAMPLES=2 JOBS=1 scripts/reproduce/jam_scan.sh OUTDIR "1 1e-1 1e-2 1e-3"
 #   PREPARE=swap N=1000 SAMPLES=4 scripts/reproduce/jam_scan.sh OUTDIR "0.55 0.60 0.62 0.63 0.64"
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source scripts/lib/summary.sh
 bin=${BIN:-build/bin}
 out=$1
 values=${2:-0}
@@ -37,13 +39,13 @@ one() {  # value seed
     swap) f="$out/swap_${sizes}_N${n}_phig$1_s$2"; opts=(--prepare swap --phi-g "$1" --hybrid-cycles "$cycles" $ladder_opts) ;;
     random) f="$out/random_${sizes}_N${n}_s$2"; opts=() ;;
   esac
-  [ -s "$f.txt" ] && return 0
-  "$bin/jampack-jam" --dim 3 --sizes "$sizes" --N "$n" --seed "$2" --threads 1 --quiet "${opts[@]}" \
-    --output "$f.data" > "$f.txt.partial" 2> "$f.log" || true
-  mv "$f.txt.partial" "$f.txt"
+  summary_done "$f.txt" && return 0
+  summary_run "$f.txt" "$bin/jampack-jam" --dim 3 --sizes "$sizes" --N "$n" --seed "$2" --threads 1 --quiet "${opts[@]}" \
+    --output "$f.data" 2> "$f.log" ||
+    { echo "$prepare $1 seed=$2: interrupted, no summary (rerun the scan to run it again)"; return 0; }
   echo "$prepare $1 seed=$2: $(grep -E '^(phi_J_mean|hs_phi_mean|hs_beta_p_over_rho_mean|wall_s|status):' "$f.txt" | tr '\n' ' ')"
 }
 ladder_opts="${ladder[*]}"
-export -f one; export out n bin prepare sizes cycles ladder_opts
+export -f one summary_done summary_run; export out n bin prepare sizes cycles ladder_opts
 for v in $values; do for ((k = seed; k < seed + samples; ++k)); do echo "$v $k"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'one "$@"' _

@@ -7,12 +7,14 @@
 #     constant volume (max |f| < 1e-14 every step); files cv_N<N>_phi<phi>_s<seed>.*
 # at strain step DGAMMA to GAMMA_MAX. One summary (.txt), one series (.csv) and the final
 # packing (.data, to continue the strain from) per run, written when the run ends; a run whose
-# .txt exists is skipped, so a scan resumes where it stopped and sample ranges split across
-# sessions (SEED, SAMPLES).
+# finished .txt exists is skipped, so a scan resumes where it stopped and sample ranges split
+# across sessions (SEED, SAMPLES); a run stopped by a signal leaves no .txt and runs again
+# (scripts/lib/summary.sh).
 #   N=500 SAMPLES=8 JOBS=2 scripts/reproduce/shear_scan.sh OUTDIR "1e-5 1e-4 1e-3"
 #   ENSEMBLE=volume scripts/reproduce/shear_scan.sh OUTDIR "0.650 0.660"
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source scripts/lib/summary.sh
 bin=${BIN:-build/bin}
 out=$1
 values=$2
@@ -30,12 +32,12 @@ one() {  # value seed
   else
     f="$out/cv_N${n}_phi$1_s$2"; start=(--phi "$1")
   fi
-  [ -s "$f.txt" ] && return 0
-  "$bin/jampack-shear" --dim 3 --sizes bd --N "$n" --seed "$2" "${start[@]}" --dgamma "$dgamma" --gamma-max "$gamma_max" \
-    --quiet --csv "$f.csv" --output "$f.data" > "$f.txt.partial" 2> "$f.log" || true
-  mv "$f.txt.partial" "$f.txt"
+  summary_done "$f.txt" && return 0
+  summary_run "$f.txt" "$bin/jampack-shear" --dim 3 --sizes bd --N "$n" --seed "$2" "${start[@]}" --dgamma "$dgamma" \
+    --gamma-max "$gamma_max" --quiet --csv "$f.csv" --output "$f.data" 2> "$f.log" ||
+    { echo "$ensemble $1 seed=$2: interrupted, no summary (rerun the scan to run it again)"; return 0; }
   echo "$ensemble $1 seed=$2: $(grep -E '^(phi|pressure|mu|wall_s|status):' "$f.txt" | tr '\n' ' ')"
 }
-export -f one; export out n bin dgamma gamma_max ensemble
+export -f one summary_done summary_run; export out n bin dgamma gamma_max ensemble
 for v in $values; do for ((k = seed; k < seed + samples; ++k)); do echo "$v $k"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'one "$@"' _
