@@ -9,13 +9,17 @@ target_compile_definitions(jampack_doctest_main PUBLIC DOCTEST_CONFIG_INCLUDE_TY
 # Tests run optimized (the physics checks relax real packings) but keep assertions on.
 set(JAMPACK_TEST_FLAGS -O2 -UNDEBUG)
 # JAMPACK_SANITIZE: the same suite under AddressSanitizer and UndefinedBehaviorSanitizer. -O1
-# keeps the physics tests fast enough for CI while the reports keep their line numbers (-g);
-# every finding aborts the test (-fno-sanitize-recover), so a clean run means no finding at all.
+# keeps the physics tests fast enough for CI while the reports keep their file and line numbers
+# (-g1: line tables only, without the variables' debug information of -g, which took a third of
+# each file's compile and made objects 3.5x larger); every finding aborts the test
+# (-fno-sanitize-recover), so a clean run means no finding at all. The physics tests run in
+# double only there (JAMPACK_TEST_DOUBLE_ONLY, support/scalars.hpp; the readers and writers in
+# every scalar): the release suite runs them in every scalar.
 set(JAMPACK_SANITIZE_FLAGS)
 if(JAMPACK_SANITIZE)
   set(JAMPACK_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  set(JAMPACK_TEST_FLAGS -O1 -g -UNDEBUG ${JAMPACK_SANITIZE_FLAGS})
-  target_compile_options(jampack_doctest_main PRIVATE -O1 -g ${JAMPACK_SANITIZE_FLAGS})
+  set(JAMPACK_TEST_FLAGS -O1 -g1 -UNDEBUG -DJAMPACK_TEST_DOUBLE_ONLY ${JAMPACK_SANITIZE_FLAGS})
+  target_compile_options(jampack_doctest_main PRIVATE -O1 -g1 ${JAMPACK_SANITIZE_FLAGS})
 endif()
 
 # JAMPACK_TEST_NATIVE: every test on the SIMD kernel path (-march=native), the energy checks
@@ -48,6 +52,20 @@ if(JAMPACK_QUAD)
   set(JAMPACK_TEST_LIBRARY jampack::quad)
 endif()
 
+# JAMPACK_TEST_PCH: the test files share one precompiled header (support/precompiled.hpp:
+# doctest, Eigen, the standard library, Boost's float128 with quad), built once by
+# jampack_test_pch with the tests' own flags and reused by every test of those flags (the
+# native twins below, with extra flags, compile without it).
+option(JAMPACK_TEST_PCH "Compile the doctest suite with one shared precompiled header of its third-party includes" ON)
+if(JAMPACK_TEST_PCH)
+  add_library(jampack_test_pch OBJECT support/precompiled.cpp)
+  target_link_libraries(jampack_test_pch PRIVATE ${JAMPACK_TEST_LIBRARY} doctest::doctest)
+  target_compile_definitions(jampack_test_pch PRIVATE DOCTEST_CONFIG_INCLUDE_TYPE_TRAITS)
+  target_include_directories(jampack_test_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(jampack_test_pch PRIVATE ${JAMPACK_WARNINGS} ${JAMPACK_TEST_FLAGS})
+  target_precompile_headers(jampack_test_pch PRIVATE support/precompiled.hpp)
+endif()
+
 # jampack_add_test(<name> <source> [extra flags...]): one executable and one CTest test per
 # test file.
 function(jampack_add_test name src)
@@ -56,6 +74,9 @@ function(jampack_add_test name src)
   target_compile_definitions(${name} PRIVATE DOCTEST_CONFIG_INCLUDE_TYPE_TRAITS)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${JAMPACK_WARNINGS} ${JAMPACK_TEST_FLAGS} ${ARGN})
+  if(JAMPACK_TEST_PCH AND NOT ARGN)
+    target_precompile_headers(${name} REUSE_FROM jampack_test_pch)
+  endif()
   target_link_options(${name} PRIVATE ${JAMPACK_SANITIZE_FLAGS})
   add_test(NAME ${name} COMMAND ${name})
   if(JAMPACK_SANITIZE)

@@ -50,7 +50,7 @@ bool is_half(S s) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("round_nearest is std::round (ties away from zero), and std::nearbyint away from halves", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("round_nearest is std::round (ties away from zero), and std::nearbyint away from halves", S, JT_EVERY_SCALAR) {
   long mismatches = 0, nearbyint_mismatches = 0, halves = 0;
   for (S s : sample_values<S>()) {
     const S r = detail::round_nearest(s);
@@ -67,7 +67,7 @@ TEST_CASE_TEMPLATE("round_nearest is std::round (ties away from zero), and std::
   CHECK(halves > 2000);  // the ties were exercised
 }
 
-TEST_CASE_TEMPLATE("round_nearest leaves a remainder of at most 1/2 plus one ulp, up to 2^52", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("round_nearest leaves a remainder of at most 1/2 plus one ulp, up to 2^52", S, JT_EVERY_SCALAR) {
   using std::abs;
   std::vector<S> v = sample_values<S>();
   v.push_back(jt::nextafter(S(0.5), S(0)));
@@ -95,7 +95,7 @@ TEST_CASE_TEMPLATE("round_nearest rounds the largest scalar below 1/2 to 0, its 
 }
 
 TEST_CASE_TEMPLATE("round_nearest of NaN, infinities and magnitudes beyond 2^62 is its argument, without an out-of-range cast",
-                   S, JT_SCALARS) {
+                   S, JT_EVERY_SCALAR) {
   // these used to be cast to long long, undefined behaviour (UBSan: float-cast-overflow); every
   // finite scalar this large is an integer in double, so the argument is its nearest integer
   CHECK(jt::isnan(detail::round_nearest(std::numeric_limits<S>::quiet_NaN())));
@@ -111,7 +111,7 @@ TEST_CASE_TEMPLATE("round_nearest of NaN, infinities and magnitudes beyond 2^62 
   CHECK(detail::round_nearest(S(-2.5)) == S(-3));
 }
 
-TEST_CASE_TEMPLATE("floor_fast is std::floor, on -0, tiny negatives and negative integers too", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("floor_fast is std::floor, on -0, tiny negatives and negative integers too", S, JT_EVERY_SCALAR) {
   long mismatches = 0;
   for (S s : sample_values<S>()) {
     const S f = detail::floor_fast(s);

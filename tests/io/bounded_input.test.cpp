@@ -86,7 +86,7 @@ class unseekable_buffer : public std::streambuf {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("a LAMMPS header declaring 1000000000000 atoms is refused before anything is allocated", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("a LAMMPS header declaring 1000000000000 atoms is refused before anything is allocated", S, JT_EVERY_SCALAR) {
   const std::string text = replaced(lammps_3, "3 atoms", "1000000000000 atoms");
   // the count is compared with the jampack limit (any stream) and with the bytes left (files and
   // strings): the message names the count, its line and what the file can hold
@@ -113,7 +113,7 @@ TEST_CASE_TEMPLATE("a LAMMPS header declaring 1000000000000 atoms is refused bef
                        invalid_input);
 }
 
-TEST_CASE_TEMPLATE("an extended XYZ count of 1000000000000 particles is refused before anything is allocated", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("an extended XYZ count of 1000000000000 particles is refused before anything is allocated", S, JT_EVERY_SCALAR) {
   CHECK_THROWS_WITH_AS(parse_extended_xyz<S>(replaced(xyz_3, "3\n", "1000000000000\n"), "huge.xyz"),
                        doctest::Contains("huge.xyz:1: particle count 1000000000000 is more than jampack's limit"),
                        invalid_input);
@@ -121,7 +121,7 @@ TEST_CASE_TEMPLATE("an extended XYZ count of 1000000000000 particles is refused 
                        doctest::Contains("large.xyz:1: particle count 100000 is more than the"), invalid_input);
 }
 
-TEST_CASE_TEMPLATE("an endless stream of random bytes or of zeros is refused after less than 128 KiB", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("an endless stream of random bytes or of zeros is refused after less than 128 KiB", S, JT_EVERY_SCALAR) {
   for (std::uint64_t seed : {0ull, 1ull, 2ull, 3ull, 4ull}) {
     CAPTURE(seed);
     {
@@ -173,7 +173,7 @@ TEST_CASE("a 10 GB file of zeros is refused in well under a second by both reade
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
 }
 
-TEST_CASE_TEMPLATE("a LAMMPS file of garbage is refused at its first line that is no header line, naming it", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("a LAMMPS file of garbage is refused at its first line that is no header line, naming it", S, JT_EVERY_SCALAR) {
   // what tests/programs/bad_input.sh feeds jampack-measure
   CHECK_THROWS_WITH_AS(parse_lammps_data<S>("not a data file\n\nhello world\n", "garbage.data"),
                        doctest::Contains("garbage.data:3: 'hello world' is not a LAMMPS data header line (no 'atoms' count"),
@@ -191,7 +191,7 @@ TEST_CASE_TEMPLATE("a LAMMPS file of garbage is refused at its first line that i
   CHECK(parse_lammps_data<S>(more).size() == 3);
 }
 
-TEST_CASE_TEMPLATE("a value of any length is shown shortened and printable in the message", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("a value of any length is shown shortened and printable in the message", S, JT_EVERY_SCALAR) {
   const std::string token(5000, 'q');
   for (const std::string& text : {replaced(lammps_3, "1 1 1.1 1.43 1 2 3", "1 1 " + token + " 1.43 1 2 3"),
                                   replaced(lammps_3, "1 1 1.1 1.43 1 2 3", "1 1 1.1 1.43 1 \x01\x02\x03 3")}) {
@@ -208,7 +208,7 @@ TEST_CASE_TEMPLATE("a value of any length is shown shortened and printable in th
 }
 
 TEST_CASE_TEMPLATE("LAMMPS data refuses what LAMMPS refuses and what jampack cannot represent, naming the value", S,
-                   JT_SCALARS) {
+                   JT_EVERY_SCALAR) {
   const std::string ok = lammps_3;
   constexpr bool is_double = std::is_same_v<S, double>;  // long double holds 2e308
   struct bad_case {
@@ -242,7 +242,7 @@ TEST_CASE_TEMPLATE("LAMMPS data refuses what LAMMPS refuses and what jampack can
   }
 }
 
-TEST_CASE_TEMPLATE("LAMMPS data with Windows line endings reads as with Unix ones", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("LAMMPS data with Windows line endings reads as with Unix ones", S, JT_EVERY_SCALAR) {
   std::string crlf;
   for (const char c : std::string(lammps_3)) {
     if (c == '\n') crlf += '\r';
@@ -257,7 +257,7 @@ TEST_CASE_TEMPLATE("LAMMPS data with Windows line endings reads as with Unix one
   check_same_record(parse_extended_xyz<S>(xyz_3), parse_extended_xyz<S>(xyz_crlf));
 }
 
-TEST_CASE_TEMPLATE("extended XYZ columns follow Properties, and what jampack cannot read is refused naming it", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("extended XYZ columns follow Properties, and what jampack cannot read is refused naming it", S, JT_EVERY_SCALAR) {
   SUBCASE("other columns around pos and radius, as OVITO writes them") {
     const std::string text =
         "2\n"
@@ -299,7 +299,7 @@ TEST_CASE_TEMPLATE("extended XYZ columns follow Properties, and what jampack can
   }
 }
 
-TEST_CASE_TEMPLATE("the writers refuse a record their readers would refuse and leave no file", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("the writers refuse a record their readers would refuse and leave no file", S, JT_EVERY_SCALAR) {
   scratch_dir dir;
   const auto good = hard_record<3, S>(record_sizes::pd, 6, S(0.5), 21);
   struct bad_case {
@@ -336,7 +336,7 @@ TEST_CASE_TEMPLATE("the writers refuse a record their readers would refuse and l
 
 // lammps_data_text took the largest type with *max_element of an empty list (undefined
 // behaviour) when a record held no particle.
-TEST_CASE_TEMPLATE("a configuration of no particles is written and read back in both formats", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("a configuration of no particles is written and read back in both formats", S, JT_EVERY_SCALAR) {
   auto r = hard_record<2, S>(record_sizes::mono, 0, S(0.25), 3);
   REQUIRE(r.size() == 0);
   check_same_record(r, parse_lammps_data<S>(lammps_data_text(r)));

@@ -41,7 +41,7 @@ void check_round_trip(record_sizes kind, S strain, std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE_TEMPLATE("extended XYZ files read back every coordinate, diameter, length, tilt and strain bit for bit", S,
-                   JT_SCALARS) {
+                   JT_EVERY_SCALAR) {
   std::uint64_t seed = 100;
   for (record_sizes kind : {record_sizes::bd, record_sizes::pd, record_sizes::mono})
     for (S strain : {S(0), S(0.3), S(-0.5), S(7.3), S(0.1) / S(3)}) {
@@ -50,7 +50,7 @@ TEST_CASE_TEMPLATE("extended XYZ files read back every coordinate, diameter, len
     }
 }
 
-TEST_CASE_TEMPLATE("an extended XYZ file from another program is read correctly", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("an extended XYZ file from another program is read correctly", S, JT_EVERY_SCALAR) {
   SUBCASE("3D, no jampack keys: the strain is the tilt over L_z") {
     const std::string text =
         "3\n"
@@ -113,7 +113,7 @@ struct bad_case {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("malformed extended XYZ throws invalid_input naming the offending value", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("malformed extended XYZ throws invalid_input naming the offending value", S, JT_EVERY_SCALAR) {
   const std::string ok = valid_xyz;
   REQUIRE(parse_extended_xyz<S>(ok).size() == 3);
   const std::vector<bad_case> cases = {
@@ -150,14 +150,14 @@ TEST_CASE_TEMPLATE("malformed extended XYZ throws invalid_input naming the offen
 // The LAMMPS reader refuses an empty box extent; a Lattice whose cell vectors have length <= 0
 // along their own axis is the same malformed box and must be refused while the file is read,
 // not later by whoever builds a box from the record.
-TEST_CASE_TEMPLATE("an extended XYZ Lattice with a non-positive box length throws invalid_input", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("an extended XYZ Lattice with a non-positive box length throws invalid_input", S, JT_EVERY_SCALAR) {
   const std::string ok = valid_xyz;
   CHECK_THROWS_AS(parse_extended_xyz<S>(replaced(ok, "Lattice=\"10 0 0", "Lattice=\"0 0 0"), "bad.xyz"), invalid_input);
   CHECK_THROWS_AS(parse_extended_xyz<S>(replaced(ok, "0 10 0 2.5 0 10\"", "0 -10 0 2.5 0 10\""), "bad.xyz"),
                   invalid_input);
 }
 
-TEST_CASE_TEMPLATE("an extended XYZ file cut short anywhere before its last value throws invalid_input", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("an extended XYZ file cut short anywhere before its last value throws invalid_input", S, JT_EVERY_SCALAR) {
   for (int dim : {2, 3}) {
     const auto r = dim == 2 ? hard_record<2, S>(record_sizes::pd, 4, S(0.7), 13)
                             : hard_record<3, S>(record_sizes::bd, 4, S(7.3), 14);
@@ -182,7 +182,7 @@ TEST_CASE_TEMPLATE("an extended XYZ file cut short anywhere before its last valu
   }
 }
 
-TEST_CASE_TEMPLATE("a failed extended XYZ write throws and leaves no file behind", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("a failed extended XYZ write throws and leaves no file behind", S, JT_EVERY_SCALAR) {
   const auto r = hard_record<2, S>(record_sizes::pd, 10, S(0.1), 9);
   scratch_dir dir;
   CHECK_THROWS_WITH_AS(write_extended_xyz(dir.file("no-such-dir/out.xyz"), r), doctest::Contains("no-such-dir"),

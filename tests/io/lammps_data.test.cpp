@@ -54,7 +54,7 @@ void check_round_trip(record_sizes kind, S strain, std::uint64_t seed) {
 }  // namespace
 
 TEST_CASE_TEMPLATE("LAMMPS data files read back every coordinate, diameter, length, tilt and strain bit for bit", S,
-                   JT_SCALARS) {
+                   JT_EVERY_SCALAR) {
   std::uint64_t seed = 1;
   for (record_sizes kind : {record_sizes::bd, record_sizes::pd, record_sizes::mono})
     for (S strain : {S(0), S(0.3), S(-0.5), S(7.3), S(0.1) / S(3)}) {
@@ -87,7 +87,7 @@ std::vector<std::vector<std::string>> atom_lines(const std::string& text) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("jampack's LAMMPS files give BD types 1 (small) and 2 (large) and every particle mass 1", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("jampack's LAMMPS files give BD types 1 (small) and 2 (large) and every particle mass 1", S, JT_EVERY_SCALAR) {
   for (int dim : {2, 3}) {
     CAPTURE(dim);
     const auto r = dim == 2 ? hard_record<2, S>(record_sizes::bd, 30, S(0.2), 5)
@@ -116,7 +116,7 @@ TEST_CASE_TEMPLATE("jampack's LAMMPS files give BD types 1 (small) and 2 (large)
   }
 }
 
-TEST_CASE_TEMPLATE("a LAMMPS data file laid out as LAMMPS writes it is read correctly", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("a LAMMPS data file laid out as LAMMPS writes it is read correctly", S, JT_EVERY_SCALAR) {
   SUBCASE("3D: comments, blank lines, Masses, atoms out of order, image flags, Velocities") {
     const std::string text =
         "LAMMPS data file via write_data, version 2 Aug 2023, timestep = 5000, units = lj\n"
@@ -235,7 +235,7 @@ struct bad_case {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("malformed LAMMPS data throws invalid_input naming the offending value", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("malformed LAMMPS data throws invalid_input naming the offending value", S, JT_EVERY_SCALAR) {
   const std::string ok = valid_3d;
   REQUIRE(parse_lammps_data<S>(ok).size() == 3);
   const std::vector<bad_case> cases = {
@@ -286,12 +286,12 @@ TEST_CASE_TEMPLATE("malformed LAMMPS data throws invalid_input naming the offend
 // LAMMPS itself reads exactly the declared number of atom lines and then expects a section
 // keyword; an extra atom line is an error there ("Unknown identifier in data file"). A file that
 // holds more atoms than it declares is malformed (its count or its atoms are wrong).
-TEST_CASE_TEMPLATE("a LAMMPS Atoms section with more atoms than the count throws invalid_input", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("a LAMMPS Atoms section with more atoms than the count throws invalid_input", S, JT_EVERY_SCALAR) {
   const std::string extra = std::string(valid_3d) + "4 1 1.2 1.1 2 2 2\n";
   CHECK_THROWS_AS(parse_lammps_data<S>(extra, "extra.data"), invalid_input);
 }
 
-TEST_CASE_TEMPLATE("a LAMMPS data file cut short anywhere before its last value throws invalid_input", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("a LAMMPS data file cut short anywhere before its last value throws invalid_input", S, JT_EVERY_SCALAR) {
   for (int dim : {2, 3}) {
     const auto r = dim == 2 ? hard_record<2, S>(record_sizes::bd, 4, S(0.7), 3)
                             : hard_record<3, S>(record_sizes::pd, 4, S(7.3), 4);
@@ -316,7 +316,7 @@ TEST_CASE_TEMPLATE("a LAMMPS data file cut short anywhere before its last value 
   }
 }
 
-TEST_CASE_TEMPLATE("a failed LAMMPS write throws and leaves no file behind", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("a failed LAMMPS write throws and leaves no file behind", S, JT_EVERY_SCALAR) {
   const auto r = hard_record<3, S>(record_sizes::bd, 10, S(0.1), 8);
   scratch_dir dir;
   SUBCASE("the directory does not exist") {

@@ -49,7 +49,7 @@ void check_same_sizes(const configuration_record<S>& r) {
 }  // namespace
 
 TEST_CASE_TEMPLATE("two_class_sizes_of gives sizes_of's diameters and pair diameters bit for bit, for 1 or 2 diameters", S,
-                   JT_SCALARS) {
+                   JT_EVERY_SCALAR) {
   SUBCASE("one diameter") { check_same_sizes(record_with_diameters<S>(std::vector<S>(20, S(1) / S(3)))); }
   SUBCASE("BD written by jampack, 2D and 3D") {
     check_same_sizes(hard_record<3, S>(record_sizes::bd, 40, S(0.3), 7));
@@ -69,7 +69,7 @@ TEST_CASE_TEMPLATE("two_class_sizes_of gives sizes_of's diameters and pair diame
   }
 }
 
-TEST_CASE_TEMPLATE("two_class_sizes_of gives nothing for three distinct diameters or an empty record", S, JT_SCALARS) {
+TEST_CASE_TEMPLATE("two_class_sizes_of gives nothing for three distinct diameters or an empty record", S, JT_EVERY_SCALAR) {
   CHECK_FALSE(two_class_sizes_of(hard_record<3, S>(record_sizes::pd, 40, S(0), 9)).has_value());
   CHECK_FALSE(two_class_sizes_of(record_with_diameters<S>({S(1), S(1.4), S(1), jt::nextafter(S(1.4), S(2))})).has_value());
   CHECK_FALSE(two_class_sizes_of(record_with_diameters<S>({})).has_value());
