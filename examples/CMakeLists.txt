@@ -27,6 +27,7 @@ jampack_add_program(trace-relaxation studies/trace_relaxation.cpp)
 jampack_add_program(trace-annealing studies/trace_annealing.cpp)
 jampack_add_program(trace-jamming studies/trace_jamming.cpp)
 jampack_add_program(power-law-search studies/power_law_search.cpp)
+jampack_add_program(fire-time-step studies/fire_time_step.cpp)
 jampack_add_program(jampack-hs tools/hs.cpp)
 # Portable twins of the five programs: compiled without -march, so they run the generic force
 # loop where the programs run the SIMD kernel (and no FMA contraction anywhere);
