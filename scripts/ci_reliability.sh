@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # The reliability part of CI (issue 15, docs/reliability.md), run by .ci/run after the main suite:
-#  1. the doctest suite built with AddressSanitizer and UndefinedBehaviorSanitizer (GCC, -O1 -g,
-#     JAMPACK_SANITIZE=ON, build-asan/) and with -march=native (JAMPACK_TEST_NATIVE=ON: every test
-#     on the SIMD kernel path, while the main ctest ran the portable suite), every doctest
-#     executable run; the compile-only,
-#     compile-fail and install tests are left out (no code of theirs runs; the main ctest ran
-#     them), so are the programs (JAMPACK_BUILD_EXAMPLES=OFF: they are shell scripts around the
+#  1. the doctest suite built with AddressSanitizer and UndefinedBehaviorSanitizer (GCC, -O1 -g1,
+#     JAMPACK_SANITIZE=ON, build-asan/; the physics tests in double, the readers and writers in
+#     every scalar) and with -march=native (JAMPACK_TEST_NATIVE=ON: every test on the SIMD kernel
+#     path, while the main ctest ran the portable suite), every doctest executable run; the
+#     compile-only, compile-fail and install tests are left out (no code of theirs runs; the main
+#     ctest ran them), so are the programs (JAMPACK_BUILD_EXAMPLES=OFF: they are shell scripts around the
 #     release tools);
 #  2. the fuzz smoke run: each libFuzzer target for FUZZ_SECONDS (default 60) seconds
 #     (scripts/fuzz_smoke.sh, clang-14, installed here if absent).
-# On 2 cores the whole takes about 30 minutes, most of it the sanitizer build (see the figures in
-# docs/reliability.md); set FUZZ_SECONDS=0 to skip the fuzzers.
+# On 2 cores the whole took 37 minutes (2026-12-21), 30 of them the sanitizer build (the figures
+# are in docs/reliability.md, "CI"); set FUZZ_SECONDS=0 to skip the fuzzers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${JOBS:-2}
