@@ -254,7 +254,7 @@ namespace {
   scene_case<D, S, harmonic, sizes_kind::bd, lees_edwards_box>,             \
       scene_case<D, S, hertzian, sizes_kind::pd, lees_edwards_box>
 #define JT_ALL_LE_CASES \
-  JT_LE_CASES(2, double), JT_LE_CASES(3, double), JT_LE_CASES(2, long double), JT_LE_CASES(3, long double) \
+  JT_LE_CASES(2, double), JT_LE_CASES(3, double) JT_IF_LONG_DOUBLE(JT_LE_CASES(2, long double), JT_LE_CASES(3, long double)) \
       JT_AND_QUAD(JT_LE_CASES, 3)
 
 /// Energy, forces and virial of two scenes at the same positions, and how far apart they are.

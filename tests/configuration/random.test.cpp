@@ -36,8 +36,8 @@ struct packing_case {
 #define JT_PACKING_CASES(D, S) \
   packing_case<D, S, sizes_kind::mono>, packing_case<D, S, sizes_kind::bd>, packing_case<D, S, sizes_kind::pd>
 #define JT_ALL_PACKING_CASES                                                                             \
-  JT_PACKING_CASES(2, double), JT_PACKING_CASES(3, double), JT_PACKING_CASES(2, long double), \
-      JT_PACKING_CASES(3, long double)
+  JT_PACKING_CASES(2, double), JT_PACKING_CASES(3, double) \
+      JT_IF_LONG_DOUBLE(JT_PACKING_CASES(2, long double), JT_PACKING_CASES(3, long double))
 
 /// sum of v_d(D_i/2) written out: pi D^3 / 6 in 3D, pi D^2 / 4 in 2D, in plain long double.
 template <int Dim, class Sizes>

@@ -31,11 +31,11 @@ namespace {
       scene_case<D, S, hertzian, sizes_kind::pd, lees_edwards_box>,          \
       scene_case<D, S, harmonic, sizes_kind::mono, lees_edwards_box>
 #define JT_ALL_SHEAR_CASES                                                                   \
-  JT_SHEAR_CASES(2, double), JT_SHEAR_CASES(3, double), JT_SHEAR_CASES(2, long double), \
-      JT_SHEAR_CASES(3, long double)
+  JT_SHEAR_CASES(2, double), JT_SHEAR_CASES(3, double) \
+      JT_IF_LONG_DOUBLE(JT_SHEAR_CASES(2, long double), JT_SHEAR_CASES(3, long double))
 #define JT_ALL_STRESS_CASES                                                                    \
-  JT_STRESS_CASES(2, double), JT_STRESS_CASES(3, double), JT_STRESS_CASES(2, long double), \
-      JT_STRESS_CASES(3, long double)
+  JT_STRESS_CASES(2, double), JT_STRESS_CASES(3, double) \
+      JT_IF_LONG_DOUBLE(JT_STRESS_CASES(2, long double), JT_STRESS_CASES(3, long double))
 
 template <class Case>
 using all_pairs_fixture = fixture<Case, all_pairs>;

@@ -70,7 +70,7 @@ struct half_integer_6_case {  // alpha = 3: products only
 #define JT_POTENTIALS(S)                                                                                       \
   harmonic_case<S>, harmonic_eps3_case<S>, hertzian_case<S>, power_law_17_case<S>, power_law_3_case<S>, \
       half_integer_7_case<S>, half_integer_6_case<S>
-#define JT_ALL_POTENTIALS JT_POTENTIALS(double), JT_POTENTIALS(long double)
+#define JT_ALL_POTENTIALS JT_POTENTIALS(double) JT_IF_LONG_DOUBLE(JT_POTENTIALS(long double))
 
 template <class S>
 S eps() {

@@ -49,8 +49,9 @@ void check_forces_against_energy(typename Case::scalar strain) {
 }
 
 TEST_CASE_TEMPLATE("force equals minus the central-difference gradient of the energy", Case,
-                   JT_CASES_FOR(2, double), JT_CASES_FOR(3, double), JT_CASES_FOR(2, long double),
-                   JT_CASES_FOR(3, long double) JT_AND_QUAD(JT_CASES_FOR, 3)) {
+                   JT_CASES_FOR(2, double), JT_CASES_FOR(3, double)
+                       JT_IF_LONG_DOUBLE(JT_CASES_FOR(2, long double), JT_CASES_FOR(3, long double))
+                           JT_AND_QUAD(JT_CASES_FOR, 3)) {
   using S = typename Case::scalar;
   if constexpr (Case::shearable) {
     for (S strain : {S(0), S(0.3), S(0.49), S(0.51), S(7.3)}) {
@@ -63,7 +64,7 @@ TEST_CASE_TEMPLATE("force equals minus the central-difference gradient of the en
 }
 
 TEST_CASE_TEMPLATE("forces sum to zero (Newton's third law, compensated to round-off)", Case,
-                   JT_CASES_FOR(3, double), JT_CASES_FOR(2, long double) JT_AND_QUAD(JT_CASES_FOR, 3)) {
+                   JT_CASES_FOR(3, double) JT_IF_LONG_DOUBLE(JT_CASES_FOR(2, long double)) JT_AND_QUAD(JT_CASES_FOR, 3)) {
   using S = typename Case::scalar;
   fixture<Case> fx(128, S(0.8), 3, S(0.37));
   positions_t<Case::dim, S> f;

@@ -28,14 +28,18 @@
 // the compile and run time. JT_EVERY_SCALAR keeps every scalar in both builds: the readers,
 // writers and scalar functions, whose long double and quad paths are code of their own (strtold,
 // string constructors, x87 layout).
+// JT_IF_LONG_DOUBLE(cases...): `, cases...`, or nothing in the sanitizer build; appended to a
+// list of test cases written out for double.
 #ifdef JAMPACK_TEST_DOUBLE_ONLY
 #define JT_SCALARS double
 /// double and long double only (double in the sanitizer build): for the named tests where
 /// quad's software arithmetic would take minutes (each says why); quad runs the rest.
 #define JT_SCALARS_NOT_QUAD double
+#define JT_IF_LONG_DOUBLE(...)
 #else
 #define JT_SCALARS JT_EVERY_SCALAR
 #define JT_SCALARS_NOT_QUAD double, long double
+#define JT_IF_LONG_DOUBLE(...) , __VA_ARGS__
 #endif
 
 namespace jt {
