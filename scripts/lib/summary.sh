@@ -3,9 +3,14 @@
 # (exit 3, `status: interrupted`, checkpoint written) leaves no summary, so a rerun of the scan
 # runs it again instead of counting it done.
 
+# summary_interrupted <file>: the summary says a signal stopped the run (any sample of it)
+summary_interrupted() {
+  grep -Eq '^(sample_[0-9]+_)?status: interrupted' "$1"
+}
+
 # summary_done <summary.txt>: the run has a summary, and it is not one of an interrupted run
 summary_done() {
-  [ -s "$1" ] && ! grep -Eq '^(sample_[0-9]+_)?status: interrupted' "$1"
+  [ -s "$1" ] && ! summary_interrupted "$1"
 }
 
 # summary_run <summary.txt> cmd...: runs cmd with its stdout to <summary.txt>.partial, renamed to
@@ -15,7 +20,7 @@ summary_run() {
   local txt=$1 rc=0
   shift
   "$@" > "$txt.partial" || rc=$?
-  if [ "$rc" -eq 3 ] || grep -Eq '^(sample_[0-9]+_)?status: interrupted' "$txt.partial"; then
+  if [ "$rc" -eq 3 ] || summary_interrupted "$txt.partial"; then
     rm -f "$txt.partial"
     return 3
   fi

@@ -46,6 +46,6 @@ one() {  # value seed
   echo "$prepare $1 seed=$2: $(grep -E '^(phi_J_mean|hs_phi_mean|hs_beta_p_over_rho_mean|wall_s|status):' "$f.txt" | tr '\n' ' ')"
 }
 ladder_opts="${ladder[*]}"
-export -f one summary_done summary_run; export out n bin prepare sizes cycles ladder_opts
+export -f one summary_interrupted summary_done summary_run; export out n bin prepare sizes cycles ladder_opts
 for v in $values; do for ((k = seed; k < seed + samples; ++k)); do echo "$v $k"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'one "$@"' _

@@ -38,6 +38,6 @@ one() {  # value seed
     { echo "$ensemble $1 seed=$2: interrupted, no summary (rerun the scan to run it again)"; return 0; }
   echo "$ensemble $1 seed=$2: $(grep -E '^(phi|pressure|mu|wall_s|status):' "$f.txt" | tr '\n' ' ')"
 }
-export -f one summary_done summary_run; export out n bin dgamma gamma_max ensemble
+export -f one summary_interrupted summary_done summary_run; export out n bin dgamma gamma_max ensemble
 for v in $values; do for ((k = seed; k < seed + samples; ++k)); do echo "$v $k"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'one "$@"' _
