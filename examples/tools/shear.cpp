@@ -10,6 +10,7 @@
 //                 --average-csv cp_mean.csv       (8 random starts on threads, and their average)
 //   jampack-shear --inputs 'packings/*.data' --dgamma 1e-4 --gamma-max 0.3 --average-csv mean.csv
 //   jampack-shear --input annealed.data --trajectory shear.xyz --every 10   (frames for OVITO)
+//   jampack-shear --input jammed.data --rescale-phi 0.68 --stress-threshold 1e-8   (below its phi_j)
 //
 // The start (a file, or a random packing) is relaxed before the first step. One CSV row a step;
 // summary lines at the end (sample_k_ in front of each sample's lines with several samples,
@@ -82,6 +83,7 @@ shear_run<Dim, S> run_shear(const tools::po::variables_map& vm, const Ensemble& 
         load_state(*cp, "series", series);
         rows = cp->raw("csv");
       } else {
+        if (vm.count("rescale-phi")) set_packing_fraction(scene, x, S(vm["rescale-phi"].as<double>()));
         first = relax(scene, x, minimizer, conv, ensemble);
         add_row(first, progress.elapsed());
         if (trajectory) trajectory->write(scene, x, 0);

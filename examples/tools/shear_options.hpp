@@ -17,6 +17,9 @@ inline po::options_description shear_options() {
   add_start_options(desc);
   add_minimizer_options(desc);
   desc.add_options()
+      ("rescale-phi", po::value<double>(),
+       "with --input/--inputs: rescale box and positions (diameters kept) to this packing fraction before the first "
+       "relaxation: a jammed packing decompressed below its phi_j (shear jamming) or compressed above it")
       ("dgamma", po::value<double>()->default_value(1e-4), "strain step")
       ("gamma-max", po::value<double>()->default_value(0.3), "uniform shear: total strain")
       ("cyclic-amplitude", po::value<double>(), "cyclic shear 0 -> A -> 0 -> -A -> 0 with this A")
@@ -58,6 +61,9 @@ inline void check_shear_options(const po::variables_map& vm) {
     jampack::detail::throw_invalid("--inputs gives the samples itself: drop --input and --samples");
   if (vm.count("input") && vm["samples"].as<int>() > 1)
     jampack::detail::throw_invalid("--samples ", vm["samples"].as<int>(), " needs random starts; for files use --inputs 'pattern'");
+  if (vm.count("rescale-phi") && !vm.count("input") && !vm.count("inputs"))
+    jampack::detail::throw_invalid("--rescale-phi ", shortest(vm["rescale-phi"].as<double>()), " rescales a file's packing: give --input or --inputs");
+  require<double>(vm, "rescale-phi", in_unit_interval, "it must lie in (0, 1)");
   if (vm.count("inputs")) (void)input_files(vm);  // refuses a pattern that matches nothing, before any work
   check_start_and_minimizer(vm);
   require_name(vm, "ensemble", [](const std::string& e) { return e == "volume" || e == "pressure"; }, "volume or pressure");

@@ -54,6 +54,22 @@ check "measured phi" "$(value_of phi sm.txt)" "v > 0.6999999999 && v < 0.7000000
 check "measured sigma_xz / summary" "$(awk -v a="$(value_of sigma_xz sm.txt)" -v b="$(value_of sigma_xz s.txt)" 'BEGIN {print a / b - 1}')" \
   "v < 1e-6 && v > -1e-6"
 
+# ---- --rescale-phi: the sheared packing decompressed, kept and compressed before the first
+# relaxation. Kept at its own phi the relaxed start is the file's state (jampack-measure's
+# pressure); at 0.60, far below phi_J, it relaxes to zero energy and pressure (no contact
+# network); compressed to 0.72 its pressure rises above the one at 0.70.
+step0() { awk -F, -v c="$(column_of "$1" "$2")" 'NR == 2 {print $c}' "$1"; }
+for phi in 0.7 0.6 0.72; do
+  "$SH" --input s.data --rescale-phi $phi --dgamma 1e-3 --gamma-max 0.002 --quiet --csv r$phi.csv > r$phi.txt
+  check "rescale-phi $phi exit" $? "v == 0"
+  check "rescale-phi $phi: phi_initial" "$(value_of phi_initial r$phi.txt)" "v > $phi - 1e-12 && v < $phi + 1e-12"
+done
+check "rescale-phi 0.7: relaxed start = measured pressure" "$(awk -v a="$(step0 r0.7.csv pressure)" -v b="$(value_of pressure sm.txt)" 'BEGIN {print a / b - 1}')" \
+  "v < 1e-6 && v > -1e-6"
+check "rescale-phi 0.6: E/N of the relaxed start" "$(step0 r0.6.csv energy_per_particle)" "v == 0"
+check "rescale-phi 0.6: P of the relaxed start" "$(step0 r0.6.csv pressure)" "v == 0"
+check "rescale-phi 0.72: P above the one at 0.70" "$(awk -v a="$(step0 r0.72.csv pressure)" -v b="$(value_of pressure sm.txt)" 'BEGIN {print a / b}')" "v > 1.1"
+
 # ---- cyclic shear of small amplitude: reversible, absorbed after the first cycle (a fresh
 # quench is fragile: at 2e-4 this packing already rearranges as a whole)
 "$SH" --N 64 --phi 0.7 --dgamma 2.5e-5 --cyclic-amplitude 1e-4 --cycles 3 --csv c.csv > c.txt

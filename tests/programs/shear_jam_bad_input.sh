@@ -27,6 +27,10 @@ expect_fail "--eval-threads is -1" s.csv "$SH" --N 64 --eval-threads -1 --csv s.
 expect_fail "--inputs 'nowhere/\*.data' matches no file" s.csv "$SH" --inputs 'nowhere/*.data' --csv s.csv
 expect_fail "--samples 2 needs random starts" s.csv "$SH" --input missing.data --samples 2 --csv s.csv
 expect_fail "--inputs gives the samples itself" s.csv "$SH" --inputs '*.data' --samples 2 --csv s.csv
+expect_fail "--rescale-phi 0.6 rescales a file's packing: give --input" s.csv "$SH" --N 64 --rescale-phi 0.6 --csv s.csv
+"$SH" --N 16 --phi 0.5 --gamma-max 0 --output r.data > /dev/null
+expect_fail "--rescale-phi is 1.5" s.csv "$SH" --input r.data --rescale-phi 1.5 --csv s.csv
+expect_fail "--rescale-phi is 0" s.csv "$SH" --input r.data --rescale-phi 0 --csv s.csv
 expect_fail "--steady-window is 0" s.csv "$SH" --N 64 --samples 2 --steady-window 0 --average-csv s.csv
 
 expect_fail "--samples is 0" j.data "$JAM" --N 32 --samples 0 --output j.data
