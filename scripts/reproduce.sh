@@ -13,6 +13,10 @@
 #   fig1      shear jamming of the s2 packings at constant volume, dgamma 1e-4 (runs s2 first)
 #   phi-j     jamming densities: random starts (BD, PD), the BD thermal start (Methods i, LS rate
 #             3e-2 to beta P / rho = 1000) and the PD swap starts over phi_g (Methods ii)
+#   fig4      the PD jamming phase diagram (main Fig. 4; SI Figs. S1, S6, S8, S11 from the same runs,
+#             s6 s8 s11 aliases): PD packings jammed at phi_j ~ 0.689 (swap at phi_g = 0.65, Methods
+#             ii), their isotropic EOS P_iso from phi_j, and constant-volume AQS of each packing
+#             rescaled to packing fractions below phi_j (shear jamming) and above it
 #   all       all of the above
 # Scales: smoke (N = 64, 2 samples: checks the pipeline in seconds, no physics), quick (N = 500,
 # 8 samples, P >= 1e-4, gamma to 1.5 at dgamma 1e-3: table-s1 3,200 CPU-s, about 30 min of 2
@@ -23,12 +27,12 @@
 # skipped when its summary exists, so a target resumes where it stopped. MPIRUN (e.g.
 # "mpirun -np 16", a build with JAMPACK_MPI) spreads jampack-jam's samples over ranks. Figures (PNG) and
 # tables (CSV, markdown on stdout) are made at the end from whatever runs are there.
-# The phase diagrams (Fig. 4, S10), the peak stress (S11), the isotropic EOS (P_0'), the PD shear
-# rows and the gamma_max scan (S12) have no target yet.
+# The BD phase diagram (S10), the isotropic EOS (P_0') and the gamma_max scan (S12) have no
+# target yet.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/summary.sh
-target=${1:?usage: scripts/reproduce.sh table-s1|fig2|s4|fig3a|s2|fig1|phi-j|all [--scale smoke|quick|paper] [--jobs J]}
+target=${1:?usage: scripts/reproduce.sh table-s1|fig2|s4|fig3a|s2|fig1|phi-j|fig4|all [--scale smoke|quick|paper] [--jobs J]}
 shift
 scale=quick
 jobs=2
@@ -41,11 +45,14 @@ while [ $# -gt 0 ]; do
 done
 case $scale in
   smoke) n=64; samples=2; pressures="1e-3 1e-2 1e-1"; phis_cv="0.66 0.70"; gmax=0.3; dg_cp=1e-3; cycles=5; gmax_cv=0.05
-         jam_n=250; jam_samples=1; swap_n=250; swap_samples=1; phis_g="0.50"; fig2_phis_g="" ;;
+         jam_n=250; jam_samples=1; swap_n=250; swap_samples=1; phis_g="0.50"; fig2_phis_g=""
+         f4_n=128; f4_samples=2; f4_prep=(PREPARE=random SIZES=pd); f4_phis="0.62 0.64 0.68 0.70"; f4_dg=1e-3; f4_gmax=0.05; f4_eos_to=0.70; f4_eos_step=2e-3 ;;
   quick) n=500; samples=8; pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3
-         jam_n=500; jam_samples=8; swap_n=500; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g="" ;;
+         jam_n=500; jam_samples=8; swap_n=500; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g=""
+         f4_n=1000; f4_samples=2; f4_prep=(PREPARE=swap); f4_phis="0.670 0.680 0.685 0.695 0.705"; f4_dg=1e-3; f4_gmax=0.5; f4_eos_to=0.72; f4_eos_step=1e-4 ;;
   paper) n=2000; samples=20; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=2; dg_cp=1e-4; cycles=2000; gmax_cv=0.3
-         jam_n=2000; jam_samples=8; swap_n=1000; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g="0.57 0.65" ;;
+         jam_n=2000; jam_samples=8; swap_n=1000; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g="0.57 0.65"
+         f4_n=2000; f4_samples=8; f4_prep=(PREPARE=swap); f4_phis="0.660 0.670 0.680 0.685 0.692 0.70 0.71 0.72"; f4_dg=1e-4; f4_gmax=0.6; f4_eos_to=0.72; f4_eos_step=1e-4 ;;
   *) echo "reproduce.sh: --scale is '$scale'; it must be smoke, quick or paper" >&2; exit 2 ;;
 esac
 case $jobs in '' | *[!0-9]* | 0) echo "reproduce.sh: --jobs is '$jobs'; it must be an integer >= 1" >&2; exit 2 ;; esac
@@ -109,12 +116,25 @@ phi_j() {
   $py scripts/analyze_jam_scan.py "$dir" "$dir/phi_j.csv" "$dir/phi_j.png" | tee "$dir/phi_j.md"
 }
 
+fig4() {
+  local dir=$root/fig4 f k
+  env "${f4_prep[@]}" N=$f4_n SAMPLES=$f4_samples JOBS=$jobs BIN=$bin scripts/reproduce/jam_scan.sh "$dir/prep" 0.65
+  mkdir -p "$dir/eos"
+  for f in "$dir"/prep/*_s*.data; do  # P_iso: isotropic compression of each packing from its phi_j
+    k=${f##*_s}; k=${k%.data}
+    once "$dir/eos/iso_s$k.txt" "$bin/jampack-jam" --input "$f" --quiet --eos-to "$f4_eos_to" --eos-step "$f4_eos_step" --csv "$dir/eos/iso_s$k.csv"
+  done
+  JOBS=$jobs DGAMMA=$f4_dg GAMMA_MAX=$f4_gmax THRESHOLD=1e-8 BIN=$bin scripts/reproduce/rescale_scan.sh "$dir/scan" "$f4_phis" "$dir"/prep/*_s*.data
+  $py scripts/analyze_fig4.py "$dir/scan" "$dir/prep" "$dir/eos" "$dir/fig4" | tee "$dir/fig4.md"
+}
+
 case $target in
   table-s1 | fig2 | s4) table_s1 ;;
   fig3a) fig3a ;;
   s2) s2 ;;
   fig1) fig1 ;;
   phi-j) phi_j ;;
-  all) fig3a; fig1; phi_j ;;
-  *) echo "reproduce.sh: target '$target' is not one of table-s1, fig2, s4, fig3a, s2, fig1, phi-j, all (see docs/reproduction.md for the open ones)" >&2; exit 2 ;;
+  fig4 | s6 | s8 | s11) fig4 ;;
+  all) fig3a; fig1; phi_j; fig4 ;;
+  *) echo "reproduce.sh: target '$target' is not one of table-s1, fig2, s4, fig3a, s2, fig1, phi-j, fig4, s6, s8, s11, all (see docs/reproduction.md for the open ones)" >&2; exit 2 ;;
 esac

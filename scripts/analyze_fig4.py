@@ -1,0 +1,219 @@
+#!/usr/bin/python3
+"""Main Fig. 4 (the generalized jamming phase diagram) and SI Figs. S1, S6, S8, S11 from
+constant-volume shear of packings jammed at phi_j, run on both sides of phi_j
+(scripts/reproduce/rescale_scan.sh).
+
+usage: analyze_fig4.py SCAN_DIR PREP_DIR EOS_DIR OUT_PREFIX     (markdown on stdout)
+
+SCAN_DIR: cv_<stem>_phi<PHI>_s<seed>.{csv,txt}, one run per packing and phi.
+PREP_DIR: the packings' jamming summaries (<stem>_s<seed>.txt of jam_scan.sh: phi_J_mean).
+EOS_DIR:  iso_s<seed>.csv, the isotropic compression of each packing from its phi_j
+          (jampack-jam --input PACKING --eos-to PHI --csv), the paper's P_iso(phi).
+Per phi, over the samples (sample-averaged curves, as the SI):
+  start: jammed (IJ) when the relaxed start has P > 0, else unjammed (SJ: shear-jams at gamma_j,
+  the first strain with sigma_xz above the run's --stress-threshold; UJ: never jams in the run);
+  P_Y = P_s and sigma_Y = sigma_s: the averaged curves' means over the last WINDOW = 0.2 of
+  strain, sems from the samples' own window means, and the fitted drift across the window;
+  sigma_Y' (SI Fig. S11): the peak of sigma_xz(gamma), mean over samples.
+Writes OUT_PREFIX.csv (one row per phi), OUT_PREFIX.png (Fig. 4a-b: P_Y, sigma_Y and P_iso
+against phi), OUT_PREFIX_s1.png (P and E/N against gamma below phi_j, SI Fig. S1),
+OUT_PREFIX_s6_s8.png (P and mu against gamma above phi_j, SI Figs. S6, S8), OUT_PREFIX_s11.png.
+Uses Debian's numpy and matplotlib (/usr/bin/python3).
+"""
+import csv
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+from jampack_summary import summary
+
+WINDOW = 0.2
+
+
+def sem(v):
+    v = np.asarray(v, dtype=float)
+    return v.std(ddof=1) / np.sqrt(len(v)) if len(v) > 1 else float("nan")
+
+
+def load_runs(folder):
+    """{phi: [run]}; run: the CSV's columns (step 0, the relaxed start, kept) and its summary."""
+    runs = {}
+    for path in sorted(glob.glob(os.path.join(folder, "cv_*_phi*_s*.csv"))):
+        m = re.search(r"_phi([0-9.]+)_s(\d+)\.csv$", path)
+        txt = path[:-4] + ".txt"
+        if not m or not os.path.exists(txt):
+            continue
+        s = summary(txt)
+        if s.get("status") != "converged":
+            print(f"warning: {txt} ended {s.get('status')}; left out", file=sys.stderr)
+            continue
+        d = np.genfromtxt(path, delimiter=",", names=True, dtype=None, encoding=None)
+        runs.setdefault(float(m.group(1)), []).append({"seed": int(m.group(2)), "csv": d, "summary": s})
+    return dict(sorted(runs.items()))
+
+
+def phi_j_of(prep):
+    """{seed: phi_j} from the packings' jamming summaries."""
+    out = {}
+    for path in glob.glob(os.path.join(prep, "*_s*.txt")):
+        m = re.search(r"_s(\d+)\.txt$", path)
+        s = summary(path)
+        if m and "phi_J_mean" in s:
+            out[int(m.group(1))] = float(s["phi_J_mean"])
+    return out
+
+
+def averaged(runs, column):
+    """The step-by-step mean over samples of one column (steps after the start), and its strains."""
+    n = min(len(r["csv"]) for r in runs)
+    g = runs[0]["csv"]["gamma"][1:n]
+    return g, np.array([r["csv"][column][1:n] for r in runs])
+
+
+def window(g, curves):
+    """Window mean of the averaged curve, sem over the samples' window means, drift across it."""
+    k = g >= g[-1] - WINDOW - 1e-12
+    mean_curve = curves.mean(axis=0)
+    drift = np.polyfit(g[k], mean_curve[k], 1)[0] * (g[k][-1] - g[k][0])
+    return mean_curve[k].mean(), sem(curves[:, k].mean(axis=1)), drift
+
+
+def row_of(phi, runs):
+    p0 = [float(r["csv"]["pressure"][0]) for r in runs]
+    jammed = [p > 0 for p in p0]
+    if any(jammed) != all(jammed):
+        print(f"warning: at phi = {phi} some starts are jammed and some not", file=sys.stderr)
+    gj = [float(r["summary"]["gamma_j"]) for r in runs if "gamma_j" in r["summary"]]
+    start = "IJ" if all(jammed) else "mixed" if any(jammed) else "SJ" if len(gj) == len(runs) else "UJ" if not gj else "mixed"
+    row = {"phi": phi, "samples": len(runs), "start": start, "P_init": np.mean(p0), "P_init_sem": sem(p0)}
+    row["gamma_j"], row["gamma_j_sem"] = (np.mean(gj), sem(gj)) if gj and not any(jammed) else (float("nan"), float("nan"))
+    for key, column in (("P_Y", "pressure"), ("sigma_Y", "shear_stress"), ("mu_s", "mu")):
+        g, curves = averaged(runs, column)
+        row[key], row[key + "_sem"], row[key + "_drift"] = window(g, curves)
+    row["gamma_end"] = float(g[-1])
+    peaks = [float(r["summary"]["stress_peak"]) for r in runs]
+    row["sigma_Y_peak"], row["sigma_Y_peak_sem"] = np.mean(peaks), sem(peaks)
+    return row
+
+
+def load_eos(folder):
+    """[(seed, phi, P)] of the isotropic compressions."""
+    out = []
+    for path in sorted(glob.glob(os.path.join(folder, "iso_s*.csv"))):
+        seed = int(re.search(r"iso_s(\d+)\.csv$", path).group(1))
+        with open(path) as f:
+            rows = [r for r in csv.DictReader(f) if r["status"] == "converged"]
+        out.append((seed, np.array([float(r["phi"]) for r in rows]), np.array([float(r["pressure"]) for r in rows])))
+    return out
+
+
+def fmt(v, e):
+    return f"{v:.4g} +- {e:.1g}" if np.isfinite(e) else f"{v:.4g}"
+
+
+def branch_at(rows, kind, key, phi_j):
+    """Linear fit of one branch (IJ or SJ) of key against phi, evaluated at phi_j."""
+    sel = [(r["phi"], r[key]) for r in rows if r["start"] == kind]
+    if len(sel) < 2:
+        return float("nan")
+    f, y = np.array(sel).T
+    a, b = np.polyfit(f, y, 1)
+    return a * phi_j + b
+
+
+def plots(prefix, rows, runs, eos, phi_j):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    colour = {"IJ": "tab:red", "SJ": "tab:blue", "UJ": "tab:gray", "mixed": "tab:gray"}
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    for panel, key, label in ((0, "P_Y", "$P_Y = P_s$"), (1, "sigma_Y", r"$\sigma_Y = \sigma_{xz,s}$")):
+        for r in rows:
+            ax[panel].errorbar(r["phi"], r[key], yerr=r[key + "_sem"], fmt="o", color=colour[r["start"]])
+        ax[panel].axvline(phi_j, ls=":", color="k")
+        ax[panel].set_xlabel(r"$\phi$")
+        ax[panel].set_ylabel(label)
+    for k, (seed, f, p) in enumerate(eos):
+        ax[0].plot(f, p, "-", color="tab:red", lw=1, label=r"$P_{iso}$ from $\phi_j$" if k == 0 else None)
+    ax[0].plot([], [], "o", color="tab:red", label=r"IJ ($\phi > \phi_j$)")
+    ax[0].plot([], [], "o", color="tab:blue", label=r"SJ ($\phi < \phi_j$)")
+    ax[0].legend(fontsize=8)
+    fig.suptitle(rf"PD, constant-volume AQS, $\phi_j$ = {phi_j:.4f} (dotted)")
+    fig.tight_layout()
+    fig.savefig(prefix + ".png", dpi=120)
+
+    def curves(name, kinds, columns, ylabels, logy):
+        fig, ax = plt.subplots(1, len(columns), figsize=(5 * len(columns), 4))
+        for phi, rs in runs.items():
+            r = next(x for x in rows if x["phi"] == phi)
+            if r["start"] not in kinds:
+                continue
+            for panel, column in enumerate(columns):
+                g, c = averaged(rs, column)
+                y = c.mean(axis=0)
+                ax[panel].plot(g, y if not logy[panel] else np.where(y > 0, y, np.nan), label=rf"$\phi$ = {phi:.3f}")
+        for panel, yl in enumerate(ylabels):
+            ax[panel].set_xlabel(r"$\gamma$")
+            ax[panel].set_ylabel(yl)
+            if logy[panel]:
+                ax[panel].set_yscale("log")
+        ax[0].legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(f"{prefix}_{name}.png", dpi=120)
+
+    curves("s1", ("SJ",), ("pressure", "energy_per_particle"), ("<P>", "<E/N>"), (True, True))
+    curves("s6_s8", ("IJ",), ("pressure", "mu"), ("<P>", r"<$\mu$>"), (False, False))
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for r in rows:
+        ax.errorbar(r["phi"], r["sigma_Y_peak"], yerr=r["sigma_Y_peak_sem"], fmt="s", color=colour[r["start"]])
+    ax.axvline(phi_j, ls=":", color="k")
+    ax.set_xlabel(r"$\phi$")
+    ax.set_ylabel(r"$\sigma_Y'$ (peak of $\sigma_{xz}$)")
+    fig.tight_layout()
+    fig.savefig(prefix + "_s11.png", dpi=120)
+
+
+def main():
+    if len(sys.argv) != 5:
+        sys.exit(__doc__)
+    scan, prep, eos_dir, prefix = sys.argv[1:]
+    runs = load_runs(scan)
+    if not runs:
+        sys.exit(f"analyze_fig4.py: no finished run in {scan}")
+    pj = phi_j_of(prep)
+    seeds = sorted({r["seed"] for rs in runs.values() for r in rs})
+    missing = [s for s in seeds if s not in pj]
+    if missing:
+        sys.exit(f"analyze_fig4.py: no phi_J_mean in {prep} for seeds {missing}")
+    phi_j = np.mean([pj[s] for s in seeds])
+    print(f"phi_j of the packings: {fmt(phi_j, sem([pj[s] for s in seeds]))} (seeds " +
+          ", ".join(f"{s}: {pj[s]:.5f}" for s in seeds) + ")\n")
+    rows = [row_of(phi, rs) for phi, rs in runs.items()]
+    eos = load_eos(eos_dir)
+    print("| phi | samples | start | P_init | gamma_j | P_Y = P_s | drift of <P> | sigma_Y = sigma_s | mu_s | sigma_Y' (peak) | strain |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        print(f"| {r['phi']:.3f} | {r['samples']} | {r['start']} | {fmt(r['P_init'], r['P_init_sem'])} | "
+              f"{fmt(r['gamma_j'], r['gamma_j_sem']) if np.isfinite(r['gamma_j']) else '-'} | {fmt(r['P_Y'], r['P_Y_sem'])} | "
+              f"{r['P_Y_drift']:+.1e} | {fmt(r['sigma_Y'], r['sigma_Y_sem'])} | {fmt(r['mu_s'], r['mu_s_sem'])} | "
+              f"{fmt(r['sigma_Y_peak'], r['sigma_Y_peak_sem'])} | {r['gamma_end']:.2f} |")
+    print()
+    for key in ("P_Y", "sigma_Y"):
+        ij, sj = branch_at(rows, "IJ", key, phi_j), branch_at(rows, "SJ", key, phi_j)
+        print(f"{key} at phi_j from a line through each branch: IJ {ij:.4g}, SJ {sj:.4g} (P_iso(phi_j) = 0)")
+    for seed, f, p in eos:
+        above = [(r["phi"], r["P_init"]) for r in rows if r["start"] == "IJ" and f.min() <= r["phi"] <= f.max()]
+        if above:
+            print(f"P_iso of packing {seed} (compression in small steps) against the affine jump of the scan's starts: " +
+                  ", ".join(f"phi {phi:.3f}: {np.interp(phi, f, p):.4g} vs {p0:.4g}" for phi, p0 in above))
+    with open(prefix + ".csv", "w", newline="") as out:
+        w = csv.DictWriter(out, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    plots(prefix, rows, runs, eos, phi_j)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Constant-volume AQS of jammed packings on both sides of their own phi_j (paper Fig. 4, SI Figs.
+# S1, S6, S8, S10, S11): every packing FILE (one sample each, jammed at its phi_j) is rescaled
+# affinely to each packing fraction PHI (jampack-shear --rescale-phi; diameters kept), relaxed
+# and sheared at constant volume to GAMMA_MAX in steps of DGAMMA (max |f| < 1e-14 every step).
+# Below phi_j the relaxed start is unjammed and shear-jams at gamma_j (first sigma_xz above
+# THRESHOLD: the SI's 1e-8 for PD, 1e-11 for BD); above it the start is isotropically jammed.
+# Files cv_<stem>_phi<PHI>_s<k>.{txt,csv,log}, where a file named <stem>_s<k>.data keeps its
+# seed k (jam_scan.sh's names) and any other is the k-th FILE; a finished .txt is skipped, a run stopped by
+# a signal runs again (scripts/lib/summary.sh), so the scan resumes and splits across sessions.
+#   JOBS=2 DGAMMA=1e-3 GAMMA_MAX=0.5 scripts/reproduce/rescale_scan.sh OUTDIR "0.670 0.695" prep/*.data
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+source scripts/lib/summary.sh
+bin=${BIN:-build/bin}
+[ $# -ge 3 ] || { echo "usage: rescale_scan.sh OUTDIR \"PHI ...\" FILE..." >&2; exit 2; }
+out=$1
+values=$2
+shift 2
+jobs=${JOBS:-2}; dgamma=${DGAMMA:-1e-4}; gamma_max=${GAMMA_MAX:-0.5}; threshold=${THRESHOLD:-1e-8}
+for f in "$@"; do [ -f "$f" ] || { echo "rescale_scan.sh: no packing file '$f'" >&2; exit 2; }; done
+mkdir -p "$out"
+one() {  # phi file ordinal
+  local base f
+  base=$(basename "${2%.*}")
+  if [[ $base =~ ^(.*)_s([0-9]+)$ ]]; then f="$out/cv_${BASH_REMATCH[1]}_phi$1_s${BASH_REMATCH[2]}"; else f="$out/cv_${base}_phi$1_s$3"; fi
+  summary_done "$f.txt" && return 0
+  summary_run "$f.txt" "$bin/jampack-shear" --input "$2" --rescale-phi "$1" --stress-threshold "$threshold" --dgamma "$dgamma" \
+    --gamma-max "$gamma_max" --quiet --csv "$f.csv" 2> "$f.log" ||
+    { echo "phi $1 $base: interrupted, no summary (rerun the scan to run it again)"; return 0; }
+  echo "phi $1 $base: $(grep -E '^(gamma_j|window_pressure|window_sigma_xz|wall_s|status):' "$f.txt" | tr '\n' ' ')"
+}
+export -f one summary_interrupted summary_done summary_run; export out bin dgamma gamma_max threshold
+for v in $values; do k=0; for f in "$@"; do k=$((k + 1)); echo "$v $f $k"; done; done | xargs -P "$jobs" -n 3 bash -c 'one "$@"' _
