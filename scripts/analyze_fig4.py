@@ -99,13 +99,13 @@ def row_of(phi, runs):
 
 
 def load_eos(folder):
-    """[(seed, phi, P)] of the isotropic compressions."""
+    """[(seed, phi, P, phi / phi_J - 1)] of the isotropic compressions."""
     out = []
     for path in sorted(glob.glob(os.path.join(folder, "iso_s*.csv"))):
         seed = int(re.search(r"iso_s(\d+)\.csv$", path).group(1))
         with open(path) as f:
             rows = [r for r in csv.DictReader(f) if r["status"] == "converged"]
-        out.append((seed, np.array([float(r["phi"]) for r in rows]), np.array([float(r["pressure"]) for r in rows])))
+        out.append((seed, *(np.array([float(r[c]) for r in rows]) for c in ("phi", "pressure", "phi_over_phi_J_minus_1"))))
     return out
 
 
@@ -123,6 +123,32 @@ def branch_at(rows, kind, key, phi_j):
     return a * phi_j + b
 
 
+def fits(rows, eos, phi_j):
+    """Table S1's PD row from these runs (the paper: constant volume gives the constant-pressure
+    fits): P_s = P_0 (phi / phi_c^P - 1) and sigma_s = sigma_0 (phi / phi_c^sigma - 1) by least
+    squares over every phi that jammed (IJ and SJ); P_iso = P_0' (phi / phi_j - 1) over each
+    isotropic compression (its own phi_j), mean over packings."""
+    jammed = [r for r in rows if r["start"] in ("IJ", "SJ")]
+    paper = {"P_0": 0.217, "phi_c^P": 0.656, "sigma_0": 0.021, "phi_c^sigma": 0.656, "P_0'": 0.21}
+    print("\n| Table S1, PD | ours | paper | from |")
+    print("| --- | --- | --- | --- |")
+    if len(jammed) >= 2:
+        f = np.array([r["phi"] for r in jammed])
+        for name, key in (("P", "P_Y"), ("sigma", "sigma_Y")):
+            a, b = np.polyfit(f, [r[key] for r in jammed], 1)
+            src = f"{len(jammed)} packing fractions {f.min():.3f}-{f.max():.3f}, constant volume"
+            print(f"| {name}_0 | {-b:.4g} | {paper[name + '_0']} | {src} |")
+            print(f"| phi_c^{name} | {-b / a:.4f} | {paper['phi_c^' + name]} | {src} |")
+    slopes = []
+    for seed, f, p, x in eos:  # x = phi / phi_J - 1, phi_J that compression's own (its packing's phi_j)
+        if len(x) >= 2:
+            slopes.append(np.sum(x * p) / np.sum(x * x))  # P_iso = P_0' x, through the origin
+    if slopes:
+        p0 = paper["P_0'"]
+        print(f"| P_0' | {fmt(np.mean(slopes), sem(slopes))} | {p0} | "
+              f"isotropic compression of {len(slopes)} packings from phi_j |")
+
+
 def plots(prefix, rows, runs, eos, phi_j):
     import matplotlib
     matplotlib.use("Agg")
@@ -135,7 +161,7 @@ def plots(prefix, rows, runs, eos, phi_j):
         ax[panel].axvline(phi_j, ls=":", color="k")
         ax[panel].set_xlabel(r"$\phi$")
         ax[panel].set_ylabel(label)
-    for k, (seed, f, p) in enumerate(eos):
+    for k, (seed, f, p, _) in enumerate(eos):
         ax[0].plot(f, p, "-", color="tab:red", lw=1, label=r"$P_{iso}$ from $\phi_j$" if k == 0 else None)
     ax[0].plot([], [], "o", color="tab:red", label=r"IJ ($\phi > \phi_j$)")
     ax[0].plot([], [], "o", color="tab:blue", label=r"SJ ($\phi < \phi_j$)")
@@ -159,7 +185,8 @@ def plots(prefix, rows, runs, eos, phi_j):
             ax[panel].set_ylabel(yl)
             if logy[panel]:
                 ax[panel].set_yscale("log")
-        ax[0].legend(fontsize=7)
+        if ax[0].get_lines():
+            ax[0].legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(f"{prefix}_{name}.png", dpi=120)
 
@@ -203,11 +230,12 @@ def main():
     for key in ("P_Y", "sigma_Y"):
         ij, sj = branch_at(rows, "IJ", key, phi_j), branch_at(rows, "SJ", key, phi_j)
         print(f"{key} at phi_j from a line through each branch: IJ {ij:.4g}, SJ {sj:.4g} (P_iso(phi_j) = 0)")
-    for seed, f, p in eos:
+    for seed, f, p, _ in eos:
         above = [(r["phi"], r["P_init"]) for r in rows if r["start"] == "IJ" and f.min() <= r["phi"] <= f.max()]
         if above:
             print(f"P_iso of packing {seed} (compression in small steps) against the affine jump of the scan's starts: " +
                   ", ".join(f"phi {phi:.3f}: {np.interp(phi, f, p):.4g} vs {p0:.4g}" for phi, p0 in above))
+    fits(rows, eos, phi_j)
     with open(prefix + ".csv", "w", newline="") as out:
         w = csv.DictWriter(out, fieldnames=list(rows[0].keys()))
         w.writeheader()
