@@ -10,7 +10,7 @@ PREP_DIR: the packings' jamming summaries (<stem>_s<seed>.txt of jam_scan.sh: ph
 EOS_DIR:  iso_s<seed>.csv, the isotropic compression of each packing from its phi_j
           (jampack-jam --input PACKING --eos-to PHI --csv), the paper's P_iso(phi).
 Per phi, over the samples (sample-averaged curves, as the SI):
-  start: jammed (IJ) when the relaxed start has P > 0, else unjammed (SJ: shear-jams at gamma_j,
+  start: jammed (IJ) when the relaxed start has E/N > 1e-16 (the SI's criterion), else unjammed (SJ: shear-jams at gamma_j,
   the first strain with sigma_xz above the run's --stress-threshold; UJ: never jams in the run);
   P_Y = P_s and sigma_Y = sigma_s: the averaged curves' means over the last WINDOW = 0.2 of
   strain, sems from the samples' own window means, and the fitted drift across the window;
@@ -30,6 +30,7 @@ import numpy as np
 from jampack_summary import summary
 
 WINDOW = 0.2
+JAMMED_ENERGY = 1e-16  # the SI's criterion: a relaxed start with E/N above this is jammed
 
 
 def sem(v):
@@ -82,7 +83,7 @@ def window(g, curves):
 
 def row_of(phi, runs):
     p0 = [float(r["csv"]["pressure"][0]) for r in runs]
-    jammed = [p > 0 for p in p0]
+    jammed = [float(r["csv"]["energy_per_particle"][0]) > JAMMED_ENERGY for r in runs]
     if any(jammed) != all(jammed):
         print(f"warning: at phi = {phi} some starts are jammed and some not", file=sys.stderr)
     gj = [float(r["summary"]["gamma_j"]) for r in runs if "gamma_j" in r["summary"]]
