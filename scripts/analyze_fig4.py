@@ -17,7 +17,8 @@ Per phi, over the samples (sample-averaged curves, as the SI):
   sigma_Y' (SI Fig. S11): the peak of sigma_xz(gamma), mean over samples.
 Writes OUT_PREFIX.csv (one row per phi), OUT_PREFIX.png (Fig. 4a-b: P_Y, sigma_Y and P_iso
 against phi), OUT_PREFIX_s1.png (P and E/N against gamma below phi_j, SI Fig. S1),
-OUT_PREFIX_s6_s8.png (P and mu against gamma above phi_j, SI Figs. S6, S8), OUT_PREFIX_s11.png.
+OUT_PREFIX_s6_s8.png (P and mu against gamma above phi_j, SI Figs. S6, S8), OUT_PREFIX_s11.png,
+OUT_PREFIX_fig1d.png (E/N against Z_NR under shear jamming and isotropic compression, main Fig. 1d).
 Uses Debian's numpy and matplotlib (/usr/bin/python3).
 """
 import csv
@@ -100,13 +101,13 @@ def row_of(phi, runs):
 
 
 def load_eos(folder):
-    """[(seed, phi, P, phi / phi_J - 1)] of the isotropic compressions."""
+    """[(seed, phi, P, phi / phi_J - 1, Z_NR, E/N)] of the isotropic compressions."""
     out = []
     for path in sorted(glob.glob(os.path.join(folder, "iso_s*.csv"))):
         seed = int(re.search(r"iso_s(\d+)\.csv$", path).group(1))
         with open(path) as f:
             rows = [r for r in csv.DictReader(f) if r["status"] == "converged"]
-        out.append((seed, *(np.array([float(r[c]) for r in rows]) for c in ("phi", "pressure", "phi_over_phi_J_minus_1"))))
+        out.append((seed, *(np.array([float(r[c]) for r in rows]) for c in ("phi", "pressure", "phi_over_phi_J_minus_1", "Z_NR", "energy_per_particle"))))
     return out
 
 
@@ -141,13 +142,45 @@ def fits(rows, eos, phi_j):
             print(f"| {name}_0 | {-b:.4g} | {paper[name + '_0']} | {src} |")
             print(f"| phi_c^{name} | {-b / a:.4f} | {paper['phi_c^' + name]} | {src} |")
     slopes = []
-    for seed, f, p, x in eos:  # x = phi / phi_J - 1, phi_J that compression's own (its packing's phi_j)
+    for seed, f, p, x, _, _ in eos:  # x = phi / phi_J - 1, phi_J that compression's own (its packing's phi_j)
         if len(x) >= 2:
             slopes.append(np.sum(x * p) / np.sum(x * x))  # P_iso = P_0' x, through the origin
     if slopes:
         p0 = paper["P_0'"]
         print(f"| P_0' | {fmt(np.mean(slopes), sem(slopes))} | {p0} | "
               f"isotropic compression of {len(slopes)} packings from phi_j |")
+
+
+def energy_against_contacts(rows, runs, eos):
+    """Main Fig. 1d: E/N against Z_NR, under shear (every jammed step of the runs that shear-jam)
+    and under isotropic compression. Prints the shear steps' log10 (E/N) less the compression's at
+    the same Z_NR (interpolated in log E, inside the compression's range of Z_NR): zero where E/N
+    is one function of Z_NR whatever the route."""
+    zc = np.concatenate([e[4] for e in eos]) if eos else np.array([])
+    ec = np.concatenate([e[5] for e in eos]) if eos else np.array([])
+    keep = ec > JAMMED_ENERGY
+    zc, lc = zc[keep], np.log10(ec[keep])
+    order = np.argsort(zc)
+    zc, lc = zc[order], lc[order]
+    shear = []
+    for r in rows:
+        if r["start"] != "SJ":
+            continue
+        for run in runs[r["phi"]]:
+            d = run["csv"]
+            k = (d["step"] > 0) & (d["energy_per_particle"] > JAMMED_ENERGY)
+            shear += list(zip(d["Z_NR"][k], d["energy_per_particle"][k]))
+    if not shear or len(zc) < 2:
+        return zc, lc, np.array(shear)
+    z, e = np.array(shear).T
+    inside = (z >= zc[0]) & (z <= zc[-1])
+    d = np.log10(e[inside]) - np.interp(z[inside], zc, lc)
+    if len(d):
+        q = np.percentile(d, [10, 50, 90])
+        print(f"\nFig. 1d: {inside.sum()} of {len(z)} jammed shear steps lie in the compression's Z_NR range "
+              f"{zc[0]:.2f}-{zc[-1]:.2f}; log10 E/N under shear less under compression at the same Z_NR: "
+              f"median {q[1]:+.3f}, 10-90% {q[0]:+.3f} to {q[2]:+.3f}")
+    return zc, lc, np.array(shear)
 
 
 def plots(prefix, rows, runs, eos, phi_j):
@@ -162,7 +195,7 @@ def plots(prefix, rows, runs, eos, phi_j):
         ax[panel].axvline(phi_j, ls=":", color="k")
         ax[panel].set_xlabel(r"$\phi$")
         ax[panel].set_ylabel(label)
-    for k, (seed, f, p, _) in enumerate(eos):
+    for k, (seed, f, p, *_) in enumerate(eos):
         ax[0].plot(f, p, "-", color="tab:red", lw=1, label=r"$P_{iso}$ from $\phi_j$" if k == 0 else None)
     ax[0].plot([], [], "o", color="tab:red", label=r"IJ ($\phi > \phi_j$)")
     ax[0].plot([], [], "o", color="tab:blue", label=r"SJ ($\phi < \phi_j$)")
@@ -193,6 +226,18 @@ def plots(prefix, rows, runs, eos, phi_j):
 
     curves("s1", ("SJ",), ("pressure", "energy_per_particle"), ("<P>", "<E/N>"), (True, True))
     curves("s6_s8", ("IJ",), ("pressure", "mu"), ("<P>", r"<$\mu$>"), (False, False))
+    zc, lc, shear = energy_against_contacts(rows, runs, eos)
+    fig, ax = plt.subplots(figsize=(5, 4))
+    if len(shear):
+        ax.semilogy(shear[:, 0], shear[:, 1], ".", ms=2, color="tab:blue", label="shear jamming (every jammed step)")
+    if len(zc):
+        ax.semilogy(zc, 10**lc, "-", color="tab:red", label="isotropic compression")
+    ax.set_xlabel(r"$Z_{NR}$")
+    ax.set_ylabel("E/N")
+    if ax.get_lines():
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(prefix + "_fig1d.png", dpi=120)
     fig, ax = plt.subplots(figsize=(5, 4))
     for r in rows:
         ax.errorbar(r["phi"], r["sigma_Y_peak"], yerr=r["sigma_Y_peak_sem"], fmt="s", color=colour[r["start"]])
@@ -231,7 +276,7 @@ def main():
     for key in ("P_Y", "sigma_Y"):
         ij, sj = branch_at(rows, "IJ", key, phi_j), branch_at(rows, "SJ", key, phi_j)
         print(f"{key} at phi_j from a line through each branch: IJ {ij:.4g}, SJ {sj:.4g} (P_iso(phi_j) = 0)")
-    for seed, f, p, _ in eos:
+    for seed, f, p, *_ in eos:
         above = [(r["phi"], r["P_init"]) for r in rows if r["start"] == "IJ" and f.min() <= r["phi"] <= f.max()]
         if above:
             print(f"P_iso of packing {seed} (compression in small steps) against the affine jump of the scan's starts: " +
