@@ -18,7 +18,8 @@ Per phi, over the samples (sample-averaged curves, as the SI):
 Writes OUT_PREFIX.csv (one row per phi), OUT_PREFIX.png (Fig. 4a-b: P_Y, sigma_Y and P_iso
 against phi), OUT_PREFIX_s1.png (P and E/N against gamma below phi_j, SI Fig. S1),
 OUT_PREFIX_s6_s8.png (P and mu against gamma above phi_j, SI Figs. S6, S8), OUT_PREFIX_s11.png,
-OUT_PREFIX_fig1d.png (E/N against Z_NR under shear jamming and isotropic compression, main Fig. 1d).
+OUT_PREFIX_fig1d.png (E/N against Z_NR under shear jamming and isotropic compression, main Fig. 1d),
+OUT_PREFIX_s3.png (mu against gamma - gamma_j for the runs that shear-jam, SI Fig. S3b).
 Uses Debian's numpy and matplotlib (/usr/bin/python3).
 """
 import csv
@@ -183,6 +184,34 @@ def energy_against_contacts(rows, runs, eos):
     return zc, lc, np.array(shear)
 
 
+OFFSETS = (0.005, 0.02, 0.05, 0.1, 0.3, 1.0)
+
+
+def friction_after_jamming(rows, runs):
+    """SI Fig. S3b: mu = sigma_xz / P against gamma - gamma_j for the runs that shear-jam; prints
+    the sample mean of mu at a few offsets. [(phi, [(gamma - gamma_j, mu) per sample])]."""
+    out = []
+    for r in rows:
+        if r["start"] != "SJ":
+            continue
+        per = []
+        for run in runs[r["phi"]]:
+            d, gj = run["csv"], float(run["summary"]["gamma_j"])
+            k = (d["step"] > 0) & (d["gamma"] >= gj - 1e-12)
+            per.append((d["gamma"][k] - gj, d["mu"][k]))
+        out.append((r["phi"], per))
+    if out:
+        print("\n| phi (SI Fig. S3b) | " + " | ".join(f"mu at gamma - gamma_j = {o}" for o in OFFSETS) + " |")
+        print("| --- |" + " --- |" * len(OFFSETS))
+        for phi, per in out:
+            cells = []
+            for o in OFFSETS:
+                v = [m[np.argmin(abs(x - o))] for x, m in per if len(x) and x[-1] >= o - 1e-9]
+                cells.append(fmt(np.mean(v), sem(v)) if v else "-")
+            print(f"| {phi:.3f} | " + " | ".join(cells) + " |")
+    return out
+
+
 def plots(prefix, rows, runs, eos, phi_j):
     import matplotlib
     matplotlib.use("Agg")
@@ -226,6 +255,17 @@ def plots(prefix, rows, runs, eos, phi_j):
 
     curves("s1", ("SJ",), ("pressure", "energy_per_particle"), ("<P>", "<E/N>"), (True, True))
     curves("s6_s8", ("IJ",), ("pressure", "mu"), ("<P>", r"<$\mu$>"), (False, False))
+    s3 = friction_after_jamming(rows, runs)
+    if s3:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for phi, per in s3:
+            n = min(len(x) for x, _ in per)
+            ax.semilogx(per[0][0][1:n], np.mean([m[1:n] for _, m in per], axis=0), label=rf"$\phi$ = {phi:.3f}")
+        ax.set_xlabel(r"$\gamma - \gamma_j$")
+        ax.set_ylabel(r"$\mu = \sigma_{xz} / P$ (sample mean)")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(prefix + "_s3.png", dpi=120)
     zc, lc, shear = energy_against_contacts(rows, runs, eos)
     fig, ax = plt.subplots(figsize=(5, 4))
     if len(shear):

@@ -32,7 +32,7 @@ check "fig4 0.620 unjammed throughout, P_Y = 0" "$(grep -c '^| 0.620 | 2 | UJ | 
 check "fig4 0.680 and 0.700 isotropically jammed" "$(grep -c '^| 0.[67][08]0 | 2 | IJ |' "$f4/fig4.md")" "v == 2"
 check "fig4 P_init rises with phi above phi_j" \
   "$(awk -F, 'NR > 1 && $3 == "IJ" {p[++n] = $4} END {print (n == 2 && p[2] > p[1] && p[1] > 0)}' "$f4/fig4.csv")" "v == 1"
-for png in fig4 fig4_s1 fig4_s6_s8 fig4_s11 fig4_fig1d; do
+for png in fig4 fig4_s1 fig4_s6_s8 fig4_s11 fig4_fig1d; do  # fig4_s3.png only where a run shear-jams
   [ -s "$f4/$png.png" ] && echo "ok: $png.png written" || { echo "FAIL: no $png.png"; failures=$((failures + 1)); }
 done
 expect_fail "target 'fig9' is not one of" - bash "$repro" fig9
