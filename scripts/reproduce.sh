@@ -78,7 +78,7 @@ fig3a() {
 # the summary appears whole when cmd ends (an unfinished or interrupted one is rerun next time)
 once() {
   summary_done "$1" && return 0
-  summary_run "$@" || echo "reproduce.sh: $1 interrupted, no summary (rerun to run it again)"
+  summary_run "$@" || summary_not_run $? "reproduce.sh: $1"
 }
 
 s2() {

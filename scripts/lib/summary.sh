@@ -15,14 +15,34 @@ summary_done() {
 
 # summary_run <summary.txt> cmd...: runs cmd with its stdout to <summary.txt>.partial, renamed to
 # <summary.txt> when cmd ends (whatever its status: a converged or failed run is a result); an
-# interrupted run's partial summary is removed and summary_run returns 3.
+# interrupted run's partial summary is removed and summary_run returns 3. The run holds a lock
+# (flock on <summary.txt>.lock, inherited by cmd) while it works: a second scan over the same
+# folder (more JOBS, another session) skips it (returns 4) instead of running it twice.
 summary_run() {
-  local txt=$1 rc=0
+  local txt=$1 rc=0 lock
   shift
+  exec {lock}>> "$txt.lock"
+  if ! flock -n "$lock"; then
+    exec {lock}>&-
+    return 4
+  fi
+  if summary_done "$txt"; then  # finished by another scan between its test and this lock
+    exec {lock}>&-
+    return 0
+  fi
   "$@" > "$txt.partial" || rc=$?
   if [ "$rc" -eq 3 ] || summary_interrupted "$txt.partial"; then
-    rm -f "$txt.partial"
+    rm -f "$txt.partial" "$txt.lock"
+    exec {lock}>&-
     return 3
   fi
   mv "$txt.partial" "$txt"
+  rm -f "$txt.lock"
+  exec {lock}>&-
+}
+
+# summary_not_run <summary_run's status> <what>: the line a scan prints for a run it did not finish
+summary_not_run() {
+  if [ "$1" -eq 4 ]; then echo "$2: running in another process, skipped here"
+  else echo "$2: interrupted, no summary (rerun the scan to run it again)"; fi
 }

@@ -42,10 +42,10 @@ one() {  # value seed
   summary_done "$f.txt" && return 0
   summary_run "$f.txt" "$bin/jampack-jam" --dim 3 --sizes "$sizes" --N "$n" --seed "$2" --threads 1 --quiet "${opts[@]}" \
     --output "$f.data" 2> "$f.log" ||
-    { echo "$prepare $1 seed=$2: interrupted, no summary (rerun the scan to run it again)"; return 0; }
+    { summary_not_run $? "$prepare $1 seed=$2"; return 0; }
   echo "$prepare $1 seed=$2: $(grep -E '^(phi_J_mean|hs_phi_mean|hs_beta_p_over_rho_mean|wall_s|status):' "$f.txt" | tr '\n' ' ')"
 }
 ladder_opts="${ladder[*]}"
-export -f one summary_interrupted summary_done summary_run; export out n bin prepare sizes cycles ladder_opts
+export -f one summary_interrupted summary_done summary_run summary_not_run; export out n bin prepare sizes cycles ladder_opts
 for v in $values; do for ((k = seed; k < seed + samples; ++k)); do echo "$v $k"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'one "$@"' _

@@ -27,8 +27,8 @@ one() {  # phi file ordinal
   summary_done "$f.txt" && return 0
   summary_run "$f.txt" "$bin/jampack-shear" --input "$2" --rescale-phi "$1" --stress-threshold "$threshold" --dgamma "$dgamma" \
     --gamma-max "$gamma_max" --quiet --csv "$f.csv" 2> "$f.log" ||
-    { echo "phi $1 $base: interrupted, no summary (rerun the scan to run it again)"; return 0; }
+    { summary_not_run $? "phi $1 $base"; return 0; }
   echo "phi $1 $base: $(grep -E '^(gamma_j|window_pressure|window_sigma_xz|wall_s|status):' "$f.txt" | tr '\n' ' ')"
 }
-export -f one summary_interrupted summary_done summary_run; export out bin dgamma gamma_max threshold
+export -f one summary_interrupted summary_done summary_run summary_not_run; export out bin dgamma gamma_max threshold
 for v in $values; do k=0; for f in "$@"; do k=$((k + 1)); echo "$v $f $k"; done; done | xargs -P "$jobs" -n 3 bash -c 'one "$@"' _

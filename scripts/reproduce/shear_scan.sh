@@ -35,9 +35,9 @@ one() {  # value seed
   summary_done "$f.txt" && return 0
   summary_run "$f.txt" "$bin/jampack-shear" --dim 3 --sizes bd --N "$n" --seed "$2" "${start[@]}" --dgamma "$dgamma" \
     --gamma-max "$gamma_max" --quiet --csv "$f.csv" --output "$f.data" 2> "$f.log" ||
-    { echo "$ensemble $1 seed=$2: interrupted, no summary (rerun the scan to run it again)"; return 0; }
+    { summary_not_run $? "$ensemble $1 seed=$2"; return 0; }
   echo "$ensemble $1 seed=$2: $(grep -E '^(phi|pressure|mu|wall_s|status):' "$f.txt" | tr '\n' ' ')"
 }
-export -f one summary_interrupted summary_done summary_run; export out n bin dgamma gamma_max ensemble
+export -f one summary_interrupted summary_done summary_run summary_not_run; export out n bin dgamma gamma_max ensemble
 for v in $values; do for ((k = seed; k < seed + samples; ++k)); do echo "$v $k"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'one "$@"' _
