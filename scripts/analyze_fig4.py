@@ -32,6 +32,13 @@ import numpy as np
 from jampack_summary import summary
 
 WINDOW = 0.2
+# the paper's PD steady-state EOS (Table S1): P_s = P_0 (phi / phi_c - 1), sigma_s = sigma_0 (phi / phi_c - 1)
+PAPER_PD = {"P_0": 0.217, "phi_c^P": 0.656, "sigma_0": 0.021, "phi_c^sigma": 0.656, "P_0'": 0.21}
+
+
+def paper_eos(phi, which):
+    """The paper's PD steady state at phi: which = "P" or "sigma"."""
+    return PAPER_PD[which + "_0"] * (phi / PAPER_PD["phi_c^" + which] - 1)
 JAMMED_ENERGY = 1e-16  # the SI's criterion: a relaxed start with E/N above this is jammed
 
 
@@ -132,7 +139,7 @@ def fits(rows, eos, phi_j):
     squares over every phi that jammed (IJ and SJ); P_iso = P_0' (phi / phi_j - 1) over each
     isotropic compression (its own phi_j), mean over packings."""
     jammed = [r for r in rows if r["start"] in ("IJ", "SJ")]
-    paper = {"P_0": 0.217, "phi_c^P": 0.656, "sigma_0": 0.021, "phi_c^sigma": 0.656, "P_0'": 0.21}
+    paper = PAPER_PD
     print("\n| Table S1, PD | ours | paper | from |")
     print("| --- | --- | --- | --- |")
     if len(jammed) >= 2:
@@ -222,10 +229,19 @@ def plots(prefix, rows, runs, eos, phi_j):
         for r in rows:
             ax[panel].errorbar(r["phi"], r[key], yerr=r[key + "_sem"], fmt="o", color=colour[r["start"]])
         ax[panel].axvline(phi_j, ls=":", color="k")
+        f = np.linspace(min(r["phi"] for r in rows), max(r["phi"] for r in rows), 50)
+        ax[panel].plot(f, paper_eos(f, "P" if key == "P_Y" else "sigma"), "--", color="gray", lw=1,
+                       label="paper's PD steady-state fit (Table S1)")
         ax[panel].set_xlabel(r"$\phi$")
         ax[panel].set_ylabel(label)
     for k, (seed, f, p, *_) in enumerate(eos):
         ax[0].plot(f, p, "-", color="tab:red", lw=1, label=r"$P_{iso}$ from $\phi_j$" if k == 0 else None)
+    if eos:
+        ax[1].plot([phi_j, max(e[1].max() for e in eos)], [0, 0], "-", color="tab:red", lw=2,
+                   label=r"isotropic compression from $\phi_j$ ($\sigma_{xz}$ = 0)")
+        ax[1].legend(fontsize=8)
+    for a in ax:
+        a.set_ylim(bottom=-0.03 * a.get_ylim()[1])
     ax[0].plot([], [], "o", color="tab:red", label=r"IJ ($\phi > \phi_j$)")
     ax[0].plot([], [], "o", color="tab:blue", label=r"SJ ($\phi < \phi_j$)")
     ax[0].legend(fontsize=8)
@@ -305,17 +321,20 @@ def main():
           ", ".join(f"{s}: {pj[s]:.5f}" for s in seeds) + ")\n")
     rows = [row_of(phi, rs) for phi, rs in runs.items()]
     eos = load_eos(eos_dir)
-    print("| phi | samples | start | P_init | gamma_j | P_Y = P_s | drift of <P> | sigma_Y = sigma_s | mu_s | sigma_Y' (peak) | strain |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| phi | samples | start | P_init | gamma_j | P_Y = P_s | drift of <P> | paper's P_s | sigma_Y = sigma_s | paper's sigma_s | "
+          "mu_s | sigma_Y' (peak) | strain |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
         print(f"| {r['phi']:.3f} | {r['samples']} | {r['start']} | {fmt(r['P_init'], r['P_init_sem'])} | "
               f"{fmt(r['gamma_j'], r['gamma_j_sem']) if np.isfinite(r['gamma_j']) else '-'} | {fmt(r['P_Y'], r['P_Y_sem'])} | "
-              f"{r['P_Y_drift']:+.1e} | {fmt(r['sigma_Y'], r['sigma_Y_sem'])} | {fmt(r['mu_s'], r['mu_s_sem'])} | "
+              f"{r['P_Y_drift']:+.1e} | {paper_eos(r['phi'], 'P'):.4g} | {fmt(r['sigma_Y'], r['sigma_Y_sem'])} | "
+              f"{paper_eos(r['phi'], 'sigma'):.4g} | {fmt(r['mu_s'], r['mu_s_sem'])} | "
               f"{fmt(r['sigma_Y_peak'], r['sigma_Y_peak_sem'])} | {r['gamma_end']:.2f} |")
-    print()
-    for key in ("P_Y", "sigma_Y"):
+    print("\n(paper's P_s, sigma_s: its PD fits of Table S1 evaluated at phi, P_0 = 0.217, sigma_0 = 0.021, phi_c = 0.656)\n")
+    for key, which in (("P_Y", "P"), ("sigma_Y", "sigma")):
         ij, sj = branch_at(rows, "IJ", key, phi_j), branch_at(rows, "SJ", key, phi_j)
-        print(f"{key} at phi_j from a line through each branch: IJ {ij:.4g}, SJ {sj:.4g} (P_iso(phi_j) = 0)")
+        print(f"{key} at phi_j = {phi_j:.4f} from a line through each branch: IJ {ij:.4g}, SJ {sj:.4g}; "
+              f"the paper's fits there {paper_eos(phi_j, which):.4g}; isotropic compression: 0")
     for seed, f, p, *_ in eos:
         above = [(r["phi"], r["P_init"]) for r in rows if r["start"] == "IJ" and f.min() <= r["phi"] <= f.max()]
         if above:
