@@ -20,7 +20,9 @@
 #   all       all of the above
 # Scales: smoke (N = 64, 2 samples: checks the pipeline in seconds, no physics), quick (N = 500,
 # 8 samples, P >= 1e-4, gamma to 1.5 at dgamma 1e-3: table-s1 3,200 CPU-s, about 30 min of 2
-# cores, and fig3a 1,770 CPU-s more; s2 and fig1 a day), paper (N = 2000, 20 samples, P down to 1e-5,
+# cores, and fig3a 1,770 CPU-s more; s2 and fig1 a day; fig4 at N = 1000 PD, 4 packings of about
+# 1,400 CPU-s each, their isotropic EOS about 800 CPU-s each and 24 shear runs of 140-250 CPU-s:
+# about 3 hours of 2 cores), paper (N = 2000, 20 samples, P down to 1e-5,
 # dgamma 1e-4: a cluster). Every run
 # writes its own summary and CSV under out/reproduce/<scale>/<target>/ (REPRODUCE_OUT replaces
 # out/reproduce) when it ends and is
