@@ -287,7 +287,8 @@ TEST_CASE_TEMPLATE("malformed LAMMPS data throws invalid_input naming the offend
 // keyword; an extra atom line is an error there ("Unknown identifier in data file"). A file that
 // holds more atoms than it declares is malformed (its count or its atoms are wrong).
 TEST_CASE_TEMPLATE("a LAMMPS Atoms section with more atoms than the count throws invalid_input", S, JT_EVERY_SCALAR) {
-  const std::string extra = std::string(valid_3d) + "4 1 1.2 1.1 2 2 2\n";
+  std::string extra = valid_3d;  // appended, not operator+ on a temporary: GCC 12 warns falsely there (-Warray-bounds)
+  extra += "4 1 1.2 1.1 2 2 2\n";
   CHECK_THROWS_AS(parse_lammps_data<S>(extra, "extra.data"), invalid_input);
 }
 
