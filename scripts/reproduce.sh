@@ -21,7 +21,7 @@
 # Scales: smoke (N = 64, 2 samples: checks the pipeline in seconds, no physics), quick (N = 500,
 # 8 samples, P >= 1e-4, gamma to 1.5 at dgamma 1e-3: table-s1 3,200 CPU-s, about 30 min of 2
 # cores, and fig3a 1,770 CPU-s more; s2 and fig1 a day; fig4 at N = 1000 PD, 4 packings of about
-# 1,400 CPU-s each, their isotropic EOS about 800 CPU-s each and 24 shear runs of 140-250 CPU-s:
+# 1,400 CPU-s each, their isotropic EOS about 900 CPU-s each and 28 shear runs of 110-600 CPU-s:
 # about 3 hours of 2 cores), paper (N = 2000, 20 samples, P down to 1e-5,
 # dgamma 1e-4: a cluster). Every run
 # writes its own summary and CSV under out/reproduce/<scale>/<target>/ (REPRODUCE_OUT replaces
@@ -51,7 +51,7 @@ case $scale in
          f4_n=128; f4_samples=2; f4_prep=(PREPARE=random SIZES=pd); f4_phis="0.62 0.64 0.68 0.70"; f4_dg=1e-3; f4_gmax=0.05; f4_eos_to=0.70; f4_eos_step=2e-3 ;;
   quick) n=500; samples=8; pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3
          jam_n=500; jam_samples=8; swap_n=500; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g=""
-         f4_n=1000; f4_samples=4; f4_prep=(PREPARE=swap); f4_phis="0.670 0.680 0.685 0.695 0.705 0.715"; f4_dg=1e-3; f4_gmax=1.5; f4_eos_to=0.72; f4_eos_step=1e-4 ;;
+         f4_n=1000; f4_samples=4; f4_prep=(PREPARE=swap); f4_phis="0.670 0.680 0.685 0.690 0.695 0.705 0.715"; f4_dg=1e-3; f4_gmax=1.5; f4_eos_to=0.72; f4_eos_step=1e-4 ;;
   paper) n=2000; samples=20; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=2; dg_cp=1e-4; cycles=2000; gmax_cv=0.3
          jam_n=2000; jam_samples=8; swap_n=1000; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g="0.57 0.65"
          f4_n=2000; f4_samples=8; f4_prep=(PREPARE=swap); f4_phis="0.660 0.670 0.680 0.685 0.692 0.70 0.71 0.72"; f4_dg=1e-4; f4_gmax=0.6; f4_eos_to=0.72; f4_eos_step=1e-4 ;;
