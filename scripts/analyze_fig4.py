@@ -29,9 +29,9 @@ import re
 import sys
 
 import numpy as np
+from analyze_table_s1 import steady
 from jampack_summary import summary
 
-WINDOW = 0.2
 # the paper's PD steady-state EOS (Table S1): P_s = P_0 (phi / phi_c - 1), sigma_s = sigma_0 (phi / phi_c - 1)
 PAPER_PD = {"P_0": 0.217, "phi_c^P": 0.656, "sigma_0": 0.021, "phi_c^sigma": 0.656, "P_0'": 0.21}
 
@@ -82,14 +82,6 @@ def averaged(runs, column):
     return g, np.array([r["csv"][column][1:n] for r in runs])
 
 
-def window(g, curves):
-    """Window mean of the averaged curve, sem over the samples' window means, drift across it."""
-    k = g >= g[-1] - WINDOW - 1e-12
-    mean_curve = curves.mean(axis=0)
-    drift = np.polyfit(g[k], mean_curve[k], 1)[0] * (g[k][-1] - g[k][0])
-    return mean_curve[k].mean(), sem(curves[:, k].mean(axis=1)), drift
-
-
 def row_of(phi, runs):
     p0 = [float(r["csv"]["pressure"][0]) for r in runs]
     jammed = [float(r["csv"]["energy_per_particle"][0]) > JAMMED_ENERGY for r in runs]
@@ -99,10 +91,12 @@ def row_of(phi, runs):
     start = "IJ" if all(jammed) else "mixed" if any(jammed) else "SJ" if len(gj) == len(runs) else "UJ" if not gj else "mixed"
     row = {"phi": phi, "samples": len(runs), "start": start, "P_init": np.mean(p0), "P_init_sem": sem(p0)}
     row["gamma_j"], row["gamma_j_sem"] = (np.mean(gj), sem(gj)) if gj and not any(jammed) else (float("nan"), float("nan"))
-    for key, column in (("P_Y", "pressure"), ("sigma_Y", "shear_stress"), ("mu_s", "mu")):
-        g, curves = averaged(runs, column)
-        row[key], row[key + "_sem"], row[key + "_drift"] = window(g, curves)
-    row["gamma_end"] = float(g[-1])
+    columns = {"P_Y": "pressure", "sigma_Y": "shear_stress", "mu_s": "mu"}
+    st = steady([{"gamma": r["csv"]["gamma"][1:], **{k: r["csv"][c][1:] for k, c in columns.items()}} for r in runs],
+                keys=tuple(columns))  # the Table S1 analysis' averaged steady state (last 0.2)
+    for key in columns:
+        row[key], row[key + "_sem"], row[key + "_drift"] = st[key], st[key + "_sem"], st[key + "_drift"]
+    row["gamma_end"] = float(st["gamma_end"])
     peaks = [float(r["summary"]["stress_peak"]) for r in runs]
     row["sigma_Y_peak"], row["sigma_Y_peak_sem"] = np.mean(peaks), sem(peaks)
     return row
