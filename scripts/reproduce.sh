@@ -17,6 +17,10 @@
 #             s6 s8 s11 aliases): PD packings jammed at phi_j ~ 0.689 (swap at phi_g = 0.65, Methods
 #             ii), their isotropic EOS P_iso from phi_j, and constant-volume AQS of each packing
 #             rescaled to packing fractions below phi_j (shear jamming) and above it
+#   fig2-pd   dilatancy of PD packings under constant-pressure AQS (main Fig. 2c-d; the PD points of
+#             Fig. 3c-d, the amount of dilation and Table S1's PD row from constant pressure): PD
+#             packings jammed at phi_j ~ 0.660 and 0.689 (swap at phi_g = 0.57 and 0.65, Methods ii),
+#             each sheared at constant pressure P from its own phi_j
 #   all       all of the above
 # Scales: smoke (N = 64, 2 samples: checks the pipeline in seconds, no physics), quick (N = 500,
 # 8 samples, P >= 1e-4, gamma to 1.5 at dgamma 1e-3: table-s1 3,200 CPU-s, about 30 min of 2
@@ -34,7 +38,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/summary.sh
-target=${1:?usage: scripts/reproduce.sh table-s1|fig2|s4|fig3a|s2|fig1|phi-j|fig4|all [--scale smoke|quick|paper] [--jobs J]}
+target=${1:?usage: scripts/reproduce.sh table-s1|fig2|s4|fig3a|s2|fig1|phi-j|fig4|fig2-pd|all [--scale smoke|quick|paper] [--jobs J]}
 shift
 scale=quick
 jobs=2
@@ -48,13 +52,16 @@ done
 case $scale in
   smoke) n=64; samples=2; pressures="1e-3 1e-2 1e-1"; phis_cv="0.66 0.70"; gmax=0.3; dg_cp=1e-3; cycles=5; gmax_cv=0.05
          jam_n=250; jam_samples=1; swap_n=250; swap_samples=1; phis_g="0.50"; fig2_phis_g=""
-         f4_n=128; f4_samples=2; f4_prep=(PREPARE=random SIZES=pd); f4_phis="0.62 0.64 0.68 0.70"; f4_dg=1e-3; f4_gmax=0.05; f4_eos_to=0.70; f4_eos_step=2e-3 ;;
+         f4_n=128; f4_samples=2; f4_prep=(PREPARE=random SIZES=pd); f4_phis="0.62 0.64 0.68 0.70"; f4_dg=1e-3; f4_gmax=0.05; f4_eos_to=0.70; f4_eos_step=2e-3
+         f2_n=400; f2_samples=2; f2_prep=(PREPARE=swap RUNG_CYCLES=20 HYBRID_CYCLES=20); f2_phis_g="0.55 0.57"; f2_pressures="1e-3 1e-2 1e-1"; f2_dg=1e-3; f2_gmax=0.05 ;;
   quick) n=500; samples=8; pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3
          jam_n=500; jam_samples=8; swap_n=500; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g=""
-         f4_n=1000; f4_samples=4; f4_prep=(PREPARE=swap); f4_phis="0.670 0.680 0.685 0.690 0.695 0.705 0.715"; f4_dg=1e-3; f4_gmax=1.5; f4_eos_to=0.72; f4_eos_step=1e-4 ;;
+         f4_n=1000; f4_samples=4; f4_prep=(PREPARE=swap); f4_phis="0.670 0.680 0.685 0.690 0.695 0.705 0.715"; f4_dg=1e-3; f4_gmax=1.5; f4_eos_to=0.72; f4_eos_step=1e-4
+         f2_n=1000; f2_samples=4; f2_prep=(PREPARE=swap); f2_phis_g="0.57 0.65"; f2_pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; f2_dg=1e-3; f2_gmax=1.5 ;;
   paper) n=2000; samples=20; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=2; dg_cp=1e-4; cycles=2000; gmax_cv=0.3
          jam_n=2000; jam_samples=8; swap_n=1000; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g="0.57 0.65"
-         f4_n=2000; f4_samples=64; f4_prep=(PREPARE=swap); f4_phis="0.660 0.670 0.680 0.685 0.692 0.70 0.71 0.72"; f4_dg=1e-4; f4_gmax=2; f4_eos_to=0.72; f4_eos_step=1e-4 ;;
+         f4_n=2000; f4_samples=64; f4_prep=(PREPARE=swap); f4_phis="0.660 0.670 0.680 0.685 0.692 0.70 0.71 0.72"; f4_dg=1e-4; f4_gmax=2; f4_eos_to=0.72; f4_eos_step=1e-4
+         f2_n=2000; f2_samples=64; f2_prep=(PREPARE=swap); f2_phis_g="0.57 0.65"; f2_pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; f2_dg=1e-4; f2_gmax=2 ;;
   *) echo "reproduce.sh: --scale is '$scale'; it must be smoke, quick or paper" >&2; exit 2 ;;
 esac
 case $jobs in '' | *[!0-9]* | 0) echo "reproduce.sh: --jobs is '$jobs'; it must be an integer >= 1" >&2; exit 2 ;; esac
@@ -130,6 +137,16 @@ fig4() {
   $py scripts/analyze_fig4.py "$dir/scan" "$dir/prep" "$dir/eos" "$dir/fig4" | tee "$dir/fig4.md"
 }
 
+fig2_pd() {
+  local dir=$root/fig2-pd g
+  env "${f2_prep[@]}" N=$f2_n SAMPLES=$f2_samples JOBS=$jobs BIN=$bin scripts/reproduce/jam_scan.sh "$dir/prep" "$f2_phis_g"
+  for g in $f2_phis_g; do
+    ENSEMBLE=pressure JOBS=$jobs DGAMMA=$f2_dg GAMMA_MAX=$f2_gmax BIN=$bin \
+      scripts/reproduce/rescale_scan.sh "$dir/scan_phig$g" "$f2_pressures" "$dir"/prep/*_phig${g}_s*.data
+  done
+  $py scripts/analyze_dilatancy.py "$dir" "$dir/fig2_pd" | tee "$dir/fig2_pd.md"
+}
+
 case $target in
   table-s1 | fig2 | s4) table_s1 ;;
   fig3a) fig3a ;;
@@ -137,6 +154,7 @@ case $target in
   fig1) fig1 ;;
   phi-j) phi_j ;;
   fig4 | s6 | s8 | s11) fig4 ;;
-  all) fig3a; fig1; phi_j; fig4 ;;
-  *) echo "reproduce.sh: target '$target' is not one of table-s1, fig2, s4, fig3a, s2, fig1, phi-j, fig4, s6, s8, s11, all (see docs/reproduction.md for the open ones)" >&2; exit 2 ;;
+  fig2-pd) fig2_pd ;;
+  all) fig3a; fig1; phi_j; fig4; fig2_pd ;;
+  *) echo "reproduce.sh: target '$target' is not one of table-s1, fig2, s4, fig3a, s2, fig1, phi-j, fig4, s6, s8, s11, fig2-pd, all (see docs/reproduction.md for the open ones)" >&2; exit 2 ;;
 esac
