@@ -120,6 +120,16 @@ def table_s1_row(g, phij, ps, st):
     return f, err
 
 
+def paper_value(k, phi_j):
+    """The paper's PD value of a Table S1 quantity; P_Y and sigma_Y from its fits at phi_j."""
+    if k in ("P_Y", "sigma_Y"):
+        base, c = ("P_0", "phi_c^P") if k == "P_Y" else ("sigma_0", "phi_c^sigma")
+        return f"{PAPER_PD[base] * (phi_j / PAPER_PD[c] - 1):.4g} (its fits at phi_j {phi_j:.4f})"
+    if k == "phi_c^P - phi_c^sigma":
+        return "0"
+    return PAPER_PD.get(k, "-")
+
+
 def report(branches):
     print("| phi_g | phi_j (mean, samples) | P | samples | gamma_end | phi_init (at P, before shear) | phi_s | drift of <phi> (last 0.2) +- sem | steady (SI: < 2e-4) | delta_phi = phi_init - phi_s | sigma_s | mu_s |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
@@ -153,7 +163,7 @@ def report(branches):
             cells = []
             for g, (f, err) in fitted.items():
                 cells.append(f"{f[k]:.4g}" + (f" +- {err[k]:.2g}" if np.isfinite(err[k]) else ""))
-            print(f"| {k} | " + " | ".join(cells) + f" | {PAPER_PD.get(k, '-')} |")
+            print(f"| {k} | " + " | ".join(cells) + f" | {paper_value(k, np.mean(branches[max(fitted)][0]))} |")
     return fitted
 
 
@@ -170,6 +180,7 @@ def plot(branches, fitted, prefix):
             lab = f"P = {p:g}, phi_j {np.mean(phij):.3f}"
             ax[0, 0].plot(gam, np.mean([s["phi"][:n] for s in runs[p]], axis=0), styles[g], color=f"C{i}", lw=1, label=lab)
             ax[0, 1].plot(gam, np.mean([s["sigma"][:n] for s in runs[p]], axis=0), styles[g], color=f"C{i}", lw=1, label=lab)
+        ax[0, 0].axhline(np.mean(phij), ls=styles[g], color="k", lw=0.6)  # the packings' phi_j
         pr = np.array([r["P"] for r in rows])
         m = "s" if styles[g] == "-" else "o"
         lab = f"phi_j {np.mean(phij):.4f} (phi_g {g})"
@@ -183,7 +194,7 @@ def plot(branches, fitted, prefix):
         ax[1, 0].plot(pp, f["mu_0"] - f["c"] * pp ** f["beta"], styles[g], color="gray", lw=0.8)
     ax[1, 2].plot(pp, PAPER_PD["sigma_0"] * pp / PAPER_PD["P_0"] * PAPER_PD["phi_c^P"] / PAPER_PD["phi_c^sigma"], "k:", lw=1,
                   label="paper PD fits")
-    ax[0, 0].set(xlabel="gamma", ylabel="<phi>", title="Fig. 2c: density under constant-pressure shear")
+    ax[0, 0].set(xlabel="gamma", ylabel="<phi>", title="Fig. 2c: density under constant-pressure shear (black: phi_j)")
     ax[0, 1].set(xlabel="gamma", ylabel="<sigma_xz>", yscale="log", title="Fig. 2d: shear stress")
     ax[0, 2].set(xlabel="phi_s", ylabel="P_s", yscale="log", title="Fig. 3c: steady-state density against P_s")
     ax[1, 0].set(xlabel="P_s", ylabel="mu_s", xscale="log", title="Fig. 3d: mu_s = mu_0 - c P^beta")
