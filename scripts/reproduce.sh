@@ -25,8 +25,9 @@
 # Scales: smoke (N = 64, 2 samples: checks the pipeline in seconds, no physics), quick (N = 500,
 # 8 samples, P >= 1e-4, gamma to 1.5 at dgamma 1e-3: table-s1 3,200 CPU-s, about 30 min of 2
 # cores, and fig3a 1,770 CPU-s more; s2 and fig1 a day; fig4 at N = 1000 PD, 4 packings of about
-# 1,400 CPU-s each, their isotropic EOS about 900 CPU-s each and 28 shear runs of 110-600 CPU-s:
-# about 3 hours of 2 cores), paper (N = 2000, 20 samples, P down to 1e-5,
+# 1,400 CPU-s each, their isotropic EOS (--from-phi-j) seconds each and 28 shear runs of 110-600 CPU-s:
+# about 2.5 hours of 2 cores; fig2-pd at N = 1000 PD, 4 packings at each of 2 phi_g and 40
+# constant-pressure runs), paper (N = 2000, 20 samples, P down to 1e-5,
 # dgamma 1e-4: a cluster). Every run
 # writes its own summary and CSV under out/reproduce/<scale>/<target>/ (REPRODUCE_OUT replaces
 # out/reproduce) when it ends and is
@@ -131,7 +132,7 @@ fig4() {
   mkdir -p "$dir/eos"
   for f in "$dir"/prep/*_s*.data; do  # P_iso: isotropic compression of each packing from its phi_j
     k=${f##*_s}; k=${k%.data}
-    once "$dir/eos/iso_s$k.txt" "$bin/jampack-jam" --input "$f" --quiet --eos-to "$f4_eos_to" --eos-step "$f4_eos_step" --csv "$dir/eos/iso_s$k.csv"
+    once "$dir/eos/iso_s$k.txt" "$bin/jampack-jam" --input "$f" --from-phi-j --quiet --eos-to "$f4_eos_to" --eos-step "$f4_eos_step" --csv "$dir/eos/iso_s$k.csv"
   done
   JOBS=$jobs DGAMMA=$f4_dg GAMMA_MAX=$f4_gmax THRESHOLD=1e-8 BIN=$bin scripts/reproduce/rescale_scan.sh "$dir/scan" "$f4_phis" "$dir"/prep/*_s*.data
   $py scripts/analyze_fig4.py "$dir/scan" "$dir/prep" "$dir/eos" "$dir/fig4" | tee "$dir/fig4.md"

@@ -5,12 +5,14 @@
 //   jampack-jam --dim 3 --sizes bd --N 2000 --samples 8
 //   jampack-jam --N 500 --samples 4 --anneal-phi 0.655 --anneal-amplitude 0.07
 //   jampack-jam --N 500 --samples 4 --eos-to 0.70 --csv eos.csv
+//   jampack-jam --input jammed.data --from-phi-j --eos-to 0.72 --csv eos.csv   (EOS of a packing already at phi_J)
 //   jampack-jam --sizes bd --N 2000 --samples 8 --prepare thermal   (Methods i: HS MC at 0.363, LS to beta P / rho = 1000)
 //   jampack-jam --sizes pd --N 1000 --samples 4 --prepare swap --phi-g 0.62   (Methods ii: swap-equilibrated at phi_g)
 //   jampack-jam --N 500 --trajectory search.xyz --every 100   (frames of the search, for OVITO)
 //   mpirun -np 4 jampack-jam --N 2000 --samples 16 --threads 2     (built with JAMPACK_MPI)
 
 #include "jam_options.hpp"
+#include "input_at_phi_j.hpp"
 #include "jam_sample.hpp"
 #include "mpi_job.hpp"
 #include "search_progress.hpp"
@@ -58,6 +60,10 @@ tools::sample_result<Dim, S> run_sample(const tools::po::variables_map& vm, int 
         out.search.phase = jamming_phase::done;
       } else if (!vm.count("input") && !thermal) {
         (void)rapid_quench(scene, x, minimizer, conv, S(vm["phi"].as<double>()));
+      }
+      if (out.stage == sample_stage::search && vm["from-phi-j"].as<bool>()) {
+        out.search.result = tools::input_at_phi_j(scene, x, minimizer, conv, jp);
+        out.search.phase = jamming_phase::done;  // the search below returns it as it stands
       }
       if (out.stage == sample_stage::search) {
         (void)jamming_search(scene, x, minimizer, conv, jp, out.search, hook);

@@ -18,6 +18,8 @@ inline po::options_description jam_options() {
   desc.add_options()
       ("samples", po::value<int>()->default_value(1), "independent samples (seeds seed, seed+1, ...)")
       ("threads", po::value<int>()->default_value(0), "worker threads (0: all cores), per rank under mpirun")
+      ("from-phi-j", po::bool_switch(), "with --input: the file is at its phi_J (a jampack-jam --output), no search; it must "
+                                        "relax unjammed (E/N <= 1e-16) at its own phi, which is then phi_J")
       ("eos-to", po::value<double>(), "after the search: isotropic compression to this phi")
       ("eos-step", po::value<double>()->default_value(1e-4), "isotropic compression step")
       ("csv", po::value<std::string>(), "equation of state, one row a compression step")
@@ -39,6 +41,8 @@ inline void check_jam_options(const po::variables_map& vm) {
   check_start_and_minimizer(vm);
   check_checkpoint_options(vm);
   require<double>(vm, "eos-to", in_unit_interval, "it must lie in (0, 1)");
+  if (vm["from-phi-j"].as<bool>() && !vm.count("input"))
+    jampack::detail::throw_invalid("--from-phi-j is set without --input: it takes a packing file as already at its phi_J");
   require_name(vm, "prepare", [](const std::string& p) { return p == "random" || p == "hard-spheres" || p == "thermal" || p == "swap"; },
                "random, hard-spheres, thermal or swap");
   check_thermal_start(vm);

@@ -126,4 +126,19 @@ check "EOS last phi" "$(awk -F, -v c="$phi_c" 'END {print $c}' eos.csv)" "v > 0.
 # every step; it is positive everywhere above phi_J and well above its first value at the end
 check "EOS pressure > 0" "$(awk -F, -v c="$p_c" 'NR > 1 && $c <= 0 {bad++} END {print bad + 0}' eos.csv)" "v == 0"
 check "EOS P(0.9) / P(first)" "$(awk -F, -v c="$p_c" 'NR == 2 {p = $c} END {print $c / p}' eos.csv)" "v > 3"
+
+# ---- --from-phi-j: the EOS of a packing already at its phi_J (a search's --output), no second
+# search: phi_J is the file's own packing fraction, one minimization checks it is unjammed there,
+# and the compression starts from it; the compressed end (jammed) is refused as a phi_J
+"$JAM" --N 32 --dim 2 --phi 0.8 --dphi-min 1e-5 --final-cycle false --output pj.data > pj.txt 2> pj.err
+"$JAM" --input pj.data --from-phi-j --eos-to 0.9 --eos-step 0.01 --csv fe.csv --output fe.data > fe.txt 2> fe.err
+check "jampack-jam --from-phi-j exit" $? "v == 0"
+check "phi_J of --from-phi-j - phi_J of the search that wrote the file" \
+  "$(awk -v a="$(value_of phi_J_mean fe.txt)" -v b="$(value_of phi_J_mean pj.txt)" 'BEGIN {print a - b}')" "v < 1e-12 && v > -1e-12"
+check "--from-phi-j: minimizations before the EOS (one, no search)" "$(value_of sample_0_minimizations fe.txt)" "v == 1"
+phij=$(value_of phi_J_mean fe.txt)
+check "--from-phi-j EOS rows = ceil((0.9 - phi_J) / 0.01)" \
+  "$(awk -v p="$phij" -v n="$(($(wc -l < fe.csv) - 1))" 'BEGIN {k = int((0.9 - p) / 0.01); if (k * 0.01 < 0.9 - p - 1e-9) k++; print n - k}')" "v == 0"
+check "--from-phi-j EOS pressure > 0 above phi_J" "$(awk -F, -v c="$p_c" 'NR > 1 && $c <= 0 {bad++} END {print bad + 0}' fe.csv)" "v == 0"
+expect_fail "it is jammed there, not at its phi_J" fj.csv "$JAM" --input fe.data --from-phi-j --eos-to 0.95 --csv fj.csv
 finish

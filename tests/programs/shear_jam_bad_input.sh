@@ -44,5 +44,6 @@ expect_fail "--minimizer is 'bogus'" j.data "$JAM" --N 32 --minimizer bogus --ou
 expect_fail "cannot open input file 'missing.data'" j.data "$JAM" --input missing.data --output j.data
 expect_fail "--prepare is 'lattice'" j.data "$JAM" --N 32 --prepare lattice --output j.data
 expect_fail "--eos-to is 1.5" eos.csv "$JAM" --N 32 --eos-to 1.5 --csv eos.csv
+expect_fail "--from-phi-j is set without --input" eos.csv "$JAM" --N 32 --from-phi-j --eos-to 0.7 --csv eos.csv
 expect_fail "--every is -3" t.xyz "$JAM" --N 32 --trajectory t.xyz --every -3
 finish
