@@ -19,6 +19,7 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "../core/error.hpp"
@@ -125,7 +126,12 @@ hard_sphere_system<Dim, S> random_hard_spheres(const std::vector<S>& diameters, 
     stop.poll = p.poll;
     const auto res = md.run(stop);
     if (res.status != edmd_status::packing_fraction_reached)
-      detail::throw_invalid("Lubachevsky-Stillinger growth to phi ", phi, " stopped: ", to_string(res.status));
+      detail::throw_invalid("Lubachevsky-Stillinger growth to phi ", phi, " stopped: ", to_string(res.status),
+                            res.status == edmd_status::box_too_small
+                                ? " (the box, of width " + std::to_string(double(sys.box().min_width())) +
+                                      ", holds fewer than 4 cells of the grown largest diameter " +
+                                      std::to_string(double(sys.max_diameter())) + ": more particles make it wider)"
+                                : std::string());
   }
   // Order the particles in space (cells of about one diameter), so that neighbours are close
   // in memory: EDMD at N = 1e5 runs ~2x faster than on the random insertion order. The grown
