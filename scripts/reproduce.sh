@@ -58,7 +58,7 @@ case $scale in
   quick) n=500; samples=8; pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3
          jam_n=500; jam_samples=8; swap_n=500; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g=""
          f4_n=1000; f4_samples=4; f4_prep=(PREPARE=swap); f4_phis="0.670 0.680 0.685 0.690 0.695 0.705 0.715"; f4_dg=1e-3; f4_gmax=1.5; f4_eos_to=0.72; f4_eos_step=1e-4
-         f2_n=1000; f2_samples=4; f2_prep=(PREPARE=swap); f2_phis_g="0.57 0.65"; f2_pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; f2_dg=1e-3; f2_gmax=1.5 ;;
+         f2_n=1000; f2_samples=4; f2_prep=(PREPARE=swap); f2_phis_g="0.57 0.65"; f2_pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; f2_dg=1e-3; f2_gmax=3 ;;
   paper) n=2000; samples=20; pressures="1e-5 3e-5 1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=2; dg_cp=1e-4; cycles=2000; gmax_cv=0.3
          jam_n=2000; jam_samples=8; swap_n=1000; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g="0.57 0.65"
          f4_n=2000; f4_samples=64; f4_prep=(PREPARE=swap); f4_phis="0.660 0.670 0.680 0.685 0.692 0.70 0.71 0.72"; f4_dg=1e-4; f4_gmax=2; f4_eos_to=0.72; f4_eos_step=1e-4

@@ -5,7 +5,7 @@
 # and sheared at constant volume to GAMMA_MAX in steps of DGAMMA (max |f| < 1e-14 every step).
 # Below phi_j the relaxed start is unjammed and shear-jams at gamma_j (first sigma_xz above
 # THRESHOLD: the SI's 1e-8 for PD, 1e-11 for BD); above it the start is isotropically jammed.
-# Files cv_<stem>_phi<PHI>_s<k>.{txt,csv,log}, where a file named <stem>_s<k>.data keeps its
+# Files cv_<stem>_phi<PHI>_s<k>.{txt,csv,log,data} (.data: the final packing, to go on from), where a file named <stem>_s<k>.data keeps its
 # seed k (jam_scan.sh's names) and any other is the k-th FILE; a finished .txt is skipped, a run stopped by
 # a signal runs again (scripts/lib/summary.sh), so the scan resumes and splits across sessions.
 # ENSEMBLE=pressure (paper Fig. 2c-d, SI Figs. S5c-d, S9): the values are pressures P instead, and
@@ -37,7 +37,7 @@ one() {  # value file ordinal
   if [ "$ensemble" = pressure ]; then start=(--ensemble pressure --pressure "$1"); else start=(--rescale-phi "$1"); fi
   summary_done "$f.txt" && return 0
   summary_run "$f.txt" "$bin/jampack-shear" --input "$2" "${start[@]}" --stress-threshold "$threshold" --dgamma "$dgamma" \
-    --gamma-max "$gamma_max" --quiet --csv "$f.csv" 2> "$f.log" ||
+    --gamma-max "$gamma_max" --quiet --csv "$f.csv" --output "$f.data" 2> "$f.log" ||
     { summary_not_run $? "$control $1 $base"; return 0; }
   echo "$control $1 $base: $(grep -E '^(gamma_j|phi|window_pressure|window_sigma_xz|wall_s|status):' "$f.txt" | tr '\n' ' ')"
 }
