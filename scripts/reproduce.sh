@@ -54,7 +54,7 @@ case $scale in
   smoke) n=64; samples=2; pressures="1e-3 1e-2 1e-1"; phis_cv="0.66 0.70"; gmax=0.3; dg_cp=1e-3; cycles=5; gmax_cv=0.05
          jam_n=250; jam_samples=1; swap_n=250; swap_samples=1; phis_g="0.50"; fig2_phis_g=""
          f4_n=128; f4_samples=2; f4_prep=(PREPARE=random SIZES=pd); f4_phis="0.62 0.64 0.68 0.70"; f4_dg=1e-3; f4_gmax=0.05; f4_eos_to=0.70; f4_eos_step=2e-3
-         f2_n=400; f2_samples=2; f2_prep=(PREPARE=swap RUNG_CYCLES=20 HYBRID_CYCLES=20); f2_phis_g="0.55 0.57"; f2_pressures="1e-3 1e-2 1e-1"; f2_dg=1e-3; f2_gmax=0.05 ;;
+         f2_n=400; f2_samples=2; f2_prep=(PREPARE=swap RUNG_CYCLES=20 HYBRID_CYCLES=20 "JAM_OPTS=--final-decompress-fraction 0.5 --final-compress-step 1e-4"); f2_phis_g="0.55 0.57"; f2_pressures="1e-3 1e-2 1e-1"; f2_dg=1e-3; f2_gmax=0.05 ;;
   quick) n=500; samples=8; pressures="1e-4 3e-4 1e-3 3e-3 1e-2"; phis_cv="0.648 0.652 0.660 0.675"; gmax=1.5; dg_cp=1e-3; cycles=2000; gmax_cv=0.3
          jam_n=500; jam_samples=8; swap_n=500; swap_samples=4; phis_g="0.58 0.61 0.63 0.64 0.65"; fig2_phis_g=""
          f4_n=1000; f4_samples=4; f4_prep=(PREPARE=swap); f4_phis="0.670 0.680 0.685 0.690 0.695 0.705 0.715"; f4_dg=1e-3; f4_gmax=1.5; f4_eos_to=0.72; f4_eos_step=1e-4

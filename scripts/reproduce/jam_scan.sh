@@ -10,6 +10,8 @@
 #     then the search (jampack-jam's defaults; LADDER_STEP=0 MD_TIME=1 CYCLE_SWEEPS=1 is the plain
 #     route of docs/data/issue10/pd_swap_phig); files swap_<sizes>_N<N>_phig<phi_g>_s<seed>.*
 #   PREPARE=random: the values are ignored (one run per sample, the SI's random start)
+# JAM_OPTS: more jampack-jam options for every run (e.g. the cheaper final cycle of
+#   docs/performance.md, "--final-decompress-fraction 0.5 --final-compress-step 1e-4")
 # FIRE, max |f| < 1e-14 at every density (the programs' defaults). One summary (.txt) and the
 # packing at phi_J (.data) per run, written when the run ends; a run whose .txt exists is
 # skipped, so a scan resumes where it stopped and sample ranges split across sessions (SEED, SAMPLES);
@@ -40,12 +42,14 @@ one() {  # value seed
     random) f="$out/random_${sizes}_N${n}_s$2"; opts=() ;;
   esac
   summary_done "$f.txt" && return 0
+  # shellcheck disable=SC2086 # JAM_OPTS is a list of options
   summary_run "$f.txt" "$bin/jampack-jam" --dim 3 --sizes "$sizes" --N "$n" --seed "$2" --threads 1 --quiet "${opts[@]}" \
-    --output "$f.data" 2> "$f.log" ||
+    $jam_opts --output "$f.data" 2> "$f.log" ||
     { summary_not_run $? "$prepare $1 seed=$2"; return 0; }
   echo "$prepare $1 seed=$2: $(grep -E '^(phi_J_mean|hs_phi_mean|hs_beta_p_over_rho_mean|wall_s|status):' "$f.txt" | tr '\n' ' ')"
 }
 ladder_opts="${ladder[*]}"
-export -f one summary_interrupted summary_done summary_run summary_not_run; export out n bin prepare sizes cycles ladder_opts
+jam_opts=${JAM_OPTS:-}
+export -f one summary_interrupted summary_done summary_run summary_not_run; export out n bin prepare sizes cycles ladder_opts jam_opts
 for v in $values; do for ((k = seed; k < seed + samples; ++k)); do echo "$v $k"; done; done |
   xargs -P "$jobs" -n 2 bash -c 'one "$@"' _

@@ -1,4 +1,5 @@
-# scripts/reproduce.sh fig2-pd at --scale smoke (PD N = 400 swap packings at phi_g 0.55 and 0.57,
+# scripts/reproduce.sh fig2-pd at --scale smoke (PD N = 400 swap packings at phi_g 0.55 and 0.57, short
+# ladders and the cheaper final cycle of the search,
 # 2 samples, 3 pressures, gamma to 0.05: the pipeline and the constant-pressure start, not the
 # steady states): every run ends converged and holds its pressure; enthalpy minimization at
 # P > 0 compresses each packing above its own phi_j, the more the higher P; the analysis prints a
