@@ -26,8 +26,8 @@
 # 8 samples, P >= 1e-4, gamma to 1.5 at dgamma 1e-3: table-s1 3,200 CPU-s, about 30 min of 2
 # cores, and fig3a 1,770 CPU-s more; s2 and fig1 a day; fig4 at N = 1000 PD, 4 packings of about
 # 1,400 CPU-s each, their isotropic EOS (--from-phi-j) seconds each and 28 shear runs of 110-600 CPU-s:
-# about 2.5 hours of 2 cores; fig2-pd at N = 1000 PD, 4 packings at each of 2 phi_g and 40
-# constant-pressure runs), paper (N = 2000, 20 samples, P down to 1e-5,
+# about 2.5 hours of 2 cores; fig2-pd at N = 1000 PD, 4 packings at each of 2 phi_g, 300-1,250
+# CPU-s each, and 40 constant-pressure runs to gamma 3, 140-1,700 CPU-s each: about 4.5 hours of 2 cores), paper (N = 2000, 20 samples, P down to 1e-5,
 # dgamma 1e-4: a cluster). Every run
 # writes its own summary and CSV under out/reproduce/<scale>/<target>/ (REPRODUCE_OUT replaces
 # out/reproduce) when it ends and is
