@@ -8,7 +8,7 @@
 # Files cv_<stem>_phi<PHI>_s<k>.{txt,csv,log,data} (.data: the final packing, to go on from), where a file named <stem>_s<k>.data keeps its
 # seed k (jam_scan.sh's names) and any other is the k-th FILE; a finished .txt is skipped, a run stopped by
 # a signal runs again (scripts/lib/summary.sh), so the scan resumes and splits across sessions.
-# ENSEMBLE=pressure (paper Fig. 2c-d, SI Figs. S5c-d, S9): the values are pressures P instead, and
+# ENSEMBLE=pressure (paper Figs. 2c-d and 3c-d, the SI's amount of dilation): the values are pressures P, and
 # every packing is sheared at constant pressure P (enthalpy minimization from the file's own
 # density: it is first compressed to P, then dilates under shear); files cp_<stem>_P<P>_s<k>.*
 #   JOBS=2 DGAMMA=1e-3 GAMMA_MAX=0.5 scripts/reproduce/rescale_scan.sh OUTDIR "0.670 0.695" prep/*.data
