@@ -72,11 +72,6 @@ def start_phis(scan):
     return out
 
 
-def seeds_of(scan, p):
-    """The seeds of the converged runs at P in the order analyze_table_s1.load keeps them."""
-    return sorted(start_phis(scan).get(p, {}))
-
-
 def branch(d, g):
     """Steady states and dilation of one phi_g: (phi_j list, pressures, steady states, rows, runs)."""
     scan = os.path.join(d, f"scan_phig{g}")
@@ -86,7 +81,7 @@ def branch(d, g):
     st = [steady(runs[p]) for p in ps]
     rows = []
     for p, s in zip(ps, st):
-        init = np.array([starts[p][k] for k in seeds_of(scan, p)])
+        init = np.array([starts[p][k] for k in sorted(starts[p])])  # by seed, as load() orders the runs
         dil = init - s["phi_per_sample"]
         rows.append({"phi_g": g, "P": p, "samples": s["samples"], "gamma_end": s["gamma_end"],
                      "phi_init": init.mean(), "phi_init_sem": sem(init), "phi_s": s["phi"], "phi_s_sem": s["phi_sem"],
