@@ -27,16 +27,12 @@ import re
 import sys
 
 import numpy as np
+from analyze_fig4 import sem
 from analyze_table_s1 import bootstrap, declared_range, fits, load, steady
 from jampack_summary import summary
 
 PAPER_PD = {"P_0": 0.217, "phi_c^P": 0.656, "sigma_0": 0.021, "phi_c^sigma": 0.656, "mu_0": 0.122, "beta": 0.458}
 PAPER_PHI_J = {"0.57": 0.660, "0.65": 0.689}  # Fig. 2c-d's two PD packings, by the phi_g that makes them here
-
-
-def sem(v):
-    v = np.asarray(v, dtype=float)
-    return v.std(ddof=1) / np.sqrt(len(v)) if len(v) > 1 else float("nan")
 
 
 def in_sems(d, e):
