@@ -149,6 +149,64 @@ TEST_CASE("EDMD is time-reversible: reversed velocities after 5 collisions per p
   CHECK(std::abs(double(bwd.run.collisions) - double(fwd.run.collisions)) <= 0);
 }
 
+namespace {
+
+/// Runs `small` (3 cells per axis) and its 2x2x2 tiling (6 cells, minimum images) from the
+/// same velocities for `time`; returns the largest distance between a sphere and its 8 copies.
+double three_cells_against_tiling(hard_sphere_system<3> small, double time) {
+  const double l = small.box().lengths()[0];
+  REQUIRE(int(std::floor(l / (small.max_diameter() * (1 + 1e-6)))) == 3);
+  const index_type n = small.size();
+  positions_t<3, double> xt(3, 8 * n);
+  std::vector<double> dt;
+  for (int t = 0; t < 8; ++t) {
+    const Eigen::Vector3d offset(l * (t & 1), l * ((t >> 1) & 1), l * ((t >> 2) & 1));
+    for (index_type i = 0; i < n; ++i) xt.col(t * n + i) = small.positions().col(i) + offset;
+    dt.insert(dt.end(), small.diameters().begin(), small.diameters().end());
+  }
+  hard_sphere_system<3> tiled(periodic_box<3>(Eigen::Vector3d::Constant(2 * l)), xt, dt);
+  edmd<3> md_small(small, {});
+  edmd_parameters still;
+  still.draw_velocities = false;
+  edmd<3> md_tiled(tiled, still);
+  const positions_t<3, double> v = md_small.velocities();
+  positions_t<3, double> vt(3, 8 * n);
+  for (int t = 0; t < 8; ++t) vt.middleCols(t * n, n) = v;
+  md_tiled.set_velocities(vt);
+  edmd_stop stop;
+  stop.time = time;
+  const auto rs = md_small.run(stop), rt = md_tiled.run(stop);
+  REQUIRE(rs.status == edmd_status::time_reached);
+  REQUIRE(rt.status == edmd_status::time_reached);
+  CHECK(rs.run.collisions > 2 * n);  // a few collisions per sphere
+  CHECK(rt.run.collisions == 8 * rs.run.collisions);
+  CHECK(rs.min_gap_ratio >= 1 - 1e-12);
+  double worst = 0;
+  for (int t = 0; t < 8; ++t)
+    for (index_type i = 0; i < n; ++i)
+      worst = std::max(worst, small.box().minimum_image((tiled.positions().col(t * n + i) - small.positions().col(i)).eval()).norm());
+  MESSAGE("3-cell box against its 2x2x2 tiling: max |dx| = " << worst << " after " << rs.run.collisions << " collisions");
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("EDMD in a box of 3 cells per axis follows the same spheres tiled 2x2x2 (6 cells, minimum images)") {
+  // Along an axis of 3 cells the image of a neighbour comes from the cell offset, not from the
+  // minimum image; the tiled box, 6 cells wide, takes minimum images. Periodic images move
+  // alike, so the 8 copies of the small system must follow it collision for collision: dense PD
+  // (short flights), and a dilute monodisperse gas, whose long flights are where the minimum
+  // image would miss the collision of a pair up to 2 cell widths apart (the minimum image alone
+  // lets the first of these gases overlap within 12 collisions). Flights of a few collisions
+  // per sphere: beyond, chaos amplifies the round-off of the images' coordinates (1e-13 after
+  // 2 collisions a sphere, 1e-10 after 5, 1e-6 after 12).
+  CHECK(three_cells_against_tiling(random_hard_spheres<3>(pd_diameters(100, 9), 0.40, 17), 1.0) < 1e-9);
+  for (std::uint64_t seed = 5; seed <= 8; ++seed) {
+    CAPTURE(seed);
+    CHECK(three_cells_against_tiling(random_hard_spheres<3>(std::vector<double>(8, 1.0), 0.0977, seed), 4.0) < 1e-8);
+  }
+}
+
 TEST_CASE("Lubachevsky-Stillinger growth reaches the target packing fraction without overlap, in 2D and 3D") {
   auto s3 = random_hard_spheres<3>(pd_diameters(300, 8), 0.55, 3);
   CHECK(s3.packing_fraction() == doctest::Approx(0.55).epsilon(1e-12));
@@ -179,7 +237,7 @@ TEST_CASE("bad EDMD input names the value") {
   CHECK_THROWS_AS(edmd<3>(sys, {}), invalid_input);  // overlap
   x.col(1) << 5, 5, 5;
   hard_sphere_system<3> small(periodic_box<3>(Eigen::Vector3d::Constant(3)), x, {1.0, 1.0});
-  CHECK_THROWS_AS(edmd<3>(small, {}), invalid_input);  // fewer than 4 cells
+  CHECK_THROWS_WITH_AS(edmd<3>(small, {}), doctest::Contains("fewer than 3 cells"), invalid_input);  // 2 cells
   edmd_parameters bad;
   bad.temperature = -1;
   hard_sphere_system<3> ok(periodic_box<3>(Eigen::Vector3d::Constant(10)), x, {1.0, 1.0});

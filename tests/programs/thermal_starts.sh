@@ -50,7 +50,8 @@ expect_fail "--phi-g is for --prepare swap" out.data "$JAM" --phi-g 0.6 --output
 expect_fail "drop --input" out.data "$JAM" --prepare thermal --input t.data --output out.data
 expect_fail "--until-pressure is 0.5" out.data "$JAM" --prepare thermal --until-pressure 0.5 --output out.data
 expect_fail "--growth-rate is -1" out.data "$JAM" --prepare thermal --growth-rate -1 --output out.data
-# a box too small for EDMD's cells (N = 250 PD: width 6.41, 4 largest diameters) is said, with both sizes
-expect_fail "box_too_small \(the box, of width 6\.4[0-9]*, holds fewer than 4 cells of the grown largest diameter 1\.6" out.data \
-  "$JAM" --sizes pd --N 250 --seed 1 --prepare swap --phi-g 0.55 --output out.data
+# a box too small for EDMD's cells (N = 100 PD: width 4.54, fewer than 3 grown largest diameters)
+# is said, with both sizes (N = 250, whose box is 3 cells wide, runs since 3 cells are allowed)
+expect_fail "box_too_small \(the box, of width 4\.54[0-9]*, holds fewer than 3 cells of the grown largest diameter 1\.5" out.data \
+  "$JAM" --sizes pd --N 100 --seed 1 --prepare swap --phi-g 0.55 --output out.data
 finish

@@ -8,8 +8,9 @@
 /// Units: m = 1, k_B = 1, temperature T (default 1). Particles fly freely between events; each
 /// stores its position at its own last event time (lazy update), so an event touches only the
 /// particles it involves. Events: pair collisions, crossings of cell walls (cells at least
-/// D_max wide, at least 4 per axis, so every pair that can touch before either leaves its cell
-/// sits in adjacent cells and the minimum image is the colliding image), Andersen kicks and
+/// D_max wide, at least 3 per axis, so every pair that can touch before either leaves its cell
+/// sits in adjacent cells; from 4 cells the minimum image is the colliding image, along an axis
+/// of 3 the image comes from the cells' offset), Andersen kicks and
 /// cell rebuilds when growing spheres outgrow the cells. One pending event per particle in an
 /// indexed calendar (EventCalendar; bucket_calendar by default); an event whose partner
 /// collided since it was predicted is recognised by epochs (a counter of velocity changes: the
@@ -64,13 +65,19 @@ struct edmd_parameters {
   bool draw_velocities = true;  ///< Maxwell-Boltzmann at T with zero total momentum; else all zero (set them)
 };
 
+/// The fewest cells of the largest diameter EDMD works with along an axis. With 3 the
+/// neighbourhood of a cell is the whole axis and the minimum image is not always the image that
+/// can collide before either particle leaves its cell; along such an axis the image is taken
+/// from the cells' offset instead (edmd::image_shift). With fewer, a pair would be seen twice.
+inline constexpr int edmd_min_cells = 3;
+
 enum class edmd_status {
   time_reached,
   collisions_reached,
   packing_fraction_reached,  ///< growth reached stop.packing_fraction
   pressure_reached,          ///< a window's beta P / rho reached stop.reduced_pressure
   overlap,                   ///< r_ij / D_ij fell below 1 - 1e-12: a bug or a corrupted state
-  box_too_small,             ///< growing spheres left fewer than 4 cells per axis
+  box_too_small,             ///< growing spheres left fewer than edmd_min_cells cells per axis
 };
 
 constexpr const char* to_string(edmd_status s) noexcept {
@@ -193,7 +200,7 @@ class edmd {
   using system_type = hard_sphere_system<Dim, S>;
   using vector_type = vector_t<Dim, S>;
 
-  /// Throws invalid_input on an overlapping start, a box narrower than 4 largest diameters, or
+  /// Throws invalid_input on an overlapping start, a box narrower than edmd_min_cells largest diameters, or
   /// bad parameters.
   edmd(system_type& sys, const edmd_parameters& p = {}) : m_sys(sys), m_p(p), m_rng(p.seed) {
     using std::isfinite;
@@ -236,7 +243,8 @@ class edmd {
     m_scale_rate = 0;
     m_min_ratio = std::numeric_limits<S>::infinity();
     m_K = kinetic_energy_now();
-    if (!build_cells()) detail::throw_invalid("box width ", m_sys.box().min_width(), " holds fewer than 4 cells of the largest diameter ", m_dmax0);
+    if (!build_cells())
+      detail::throw_invalid("box width ", m_sys.box().min_width(), " holds fewer than ", edmd_min_cells, " cells of the largest diameter ", m_dmax0);
   }
 
   const edmd_parameters& parameters() const noexcept { return m_p; }
@@ -453,11 +461,12 @@ class edmd {
     const S width_needed = m_dmax0 * growth_factor(m_now) * S(1 + 1e-6);
     for (int k = 0; k < Dim; ++k) {
       m_nc[k] = static_cast<int>(std::floor(l[k] / width_needed));
-      if (m_nc[k] < 4) return m_cells_ok = false;
+      if (m_nc[k] < edmd_min_cells) return m_cells_ok = false;
       m_w[k] = l[k] / S(m_nc[k]);
       m_l[k] = l[k];
       total *= m_nc[k];
     }
+    m_cell_images = std::any_of(m_nc.begin(), m_nc.end(), [](int c) { return c < 4; });
     const auto n = m_p_.size();
     m_n_cells = static_cast<std::size_t>(total);
     m_cap = 8;  // a count and 7 ids; grows (doubles) the first time a cell overflows
@@ -577,6 +586,7 @@ class edmd {
     const index_type* block = cell_block(c);
     const index_type* ids = block + 1;
     const index_type count = block[0];
+    const auto shift = image_shift(i, c);
     S* const base = m_candidates.data();
     std::size_t m = m_n_candidates;
     for (int s = 0; s < count; ++s) {
@@ -590,7 +600,7 @@ class edmd {
       const particle& q = m_p_[static_cast<std::size_t>(j)];
       S* const out = base + m;
       for (int k = 0; k < Dim; ++k) {
-        out[static_cast<std::size_t>(k) * candidate_room] = q.r[k];
+        out[static_cast<std::size_t>(k) * candidate_room] = q.r[k] + shift[k];  // + 0 (exact) from 4 cells up
         out[static_cast<std::size_t>(Dim + k) * candidate_room] = q.v[k];
       }
       out[2 * Dim * candidate_room] = q.t;
@@ -599,6 +609,24 @@ class edmd {
     }
     m_n_candidates = m;
   }
+  /// The image of cell c's particles seen from i's cell, as a shift of their coordinates: along
+  /// an axis of 3 cells both other cells neighbour i's, a pair in neighbouring cells can be up
+  /// to 2 widths apart (more than L / 2) and the image that can collide before either leaves
+  /// its cell is the one at cell offset -1, 0 or +1. Zero along axes of 4 cells or more, where
+  /// that image is the minimum image (pair_quadratics takes it there).
+  std::array<S, Dim> image_shift(index_type i, int c) const noexcept {
+    std::array<S, Dim> shift{};
+    if (!m_cell_images) return shift;
+    const auto& ci = m_b[static_cast<std::size_t>(i)].cc;
+    for (int k = 0; k < Dim; ++k) {
+      const int ck = c % m_nc[k];
+      c /= m_nc[k];
+      if (m_nc[k] >= 4) continue;
+      const int offset = ck - ci[k];
+      shift[k] = offset > 1 ? -m_l[k] : (offset < -1 ? m_l[k] : S(0));
+    }
+    return shift;
+  }
   /// Earliest collision of i (at now) with the candidates; updates best/partner (absolute time),
   /// and the smallest r_ij / D_ij of any overlapping candidate. First pass, vectorized: the
   /// quadratic of every pair and a lower bound on its time; second pass: the exact time
@@ -606,7 +634,13 @@ class edmd {
   void earliest(index_type i, S& best, index_type& partner) noexcept {
     const particle& pi = m_p_[static_cast<std::size_t>(i)];
     detail::pair_frame<Dim, S> fr;
-    for (int k = 0; k < Dim; ++k) { fr.r[k] = pi.r[k]; fr.v[k] = pi.v[k]; fr.l[k] = m_l[k]; fr.half[k] = S(0.5) * m_l[k]; }
+    for (int k = 0; k < Dim; ++k) {
+      fr.r[k] = pi.r[k];
+      fr.v[k] = pi.v[k];
+      fr.l[k] = m_l[k];
+      // an axis of 3 cells has its images from image_shift: no minimum image on top
+      fr.half[k] = m_nc[k] < 4 ? std::numeric_limits<S>::infinity() : S(0.5) * m_l[k];
+    }
     fr.d = pi.d0;
     fr.f = growth_factor(m_now);
     fr.g = m_scale_rate;
@@ -816,6 +850,7 @@ class edmd {
   S m_t_rebuild = std::numeric_limits<S>::infinity();
   S m_min_ratio = std::numeric_limits<S>::infinity();
   bool m_cells_ok = false;
+  bool m_cell_images = false;  ///< some axis has fewer than 4 cells: images by cell offset (image_shift)
   /// Counts the changes of velocity (collisions, kicks, rescales): a prediction is stale when
   /// its partner's last change is later than the prediction, which is read from the predicting
   /// particle's own record and the partner's (no load of the partner at prediction time).

@@ -129,7 +129,7 @@ hard_sphere_system<Dim, S> random_hard_spheres(const std::vector<S>& diameters, 
       detail::throw_invalid("Lubachevsky-Stillinger growth to phi ", phi, " stopped: ", to_string(res.status),
                             res.status == edmd_status::box_too_small
                                 ? " (the box, of width " + std::to_string(double(sys.box().min_width())) +
-                                      ", holds fewer than 4 cells of the grown largest diameter " +
+                                      ", holds fewer than " + std::to_string(edmd_min_cells) + " cells of the grown largest diameter " +
                                       std::to_string(double(sys.max_diameter())) + ": more particles make it wider)"
                                 : std::string());
   }
