@@ -9,6 +9,9 @@
 //     component is below u (0: never, the protocol's path to the bit);
 //   --dump-above n: write the configuration before each of the first four steps that took more
 //     than n evaluations (dump_<step>.data), for trace-relaxation.
+// The column evals_below is the evaluation at which E/N first fell below --note-below (-1:
+// never): what a minimization stopped there, once the packing is unjammed, would have spent on
+// the same step, measured without moving the path.
 //
 //   trace-annealing --input jammed.data --phi 0.653 --cycles 5 --csv anneal.csv
 
@@ -25,8 +28,24 @@ namespace {
 
 using namespace jampack;
 
+/// The inner policy, noting the evaluation at which E/N first fell below `floor` into *first
+/// (reset it to -1 before each minimization).
+template <class Inner>
+struct noting_floor {
+  Inner inner;
+  double floor;
+  long* first;
+  double balance_threshold() const noexcept { return inner.balance_threshold(); }
+  template <Objective O>
+  bool operator()(const O& o) const {
+    const auto n = o.particle_forces().cols();
+    if (*first < 0 && o.value() < typename O::scalar_type(floor) * typename O::scalar_type(n)) *first = o.evaluations();
+    return inner(o);
+  }
+};
+
 struct trace_options {
-  double phi, extrapolate_below;
+  double phi, extrapolate_below, note_below;
   long cycles, dump_above;
 };
 
@@ -35,15 +54,15 @@ class step_log {
  public:
   explicit step_log(const std::string& path) : m_out(path), m_t0(std::chrono::steady_clock::now()) {
     m_out.precision(10);
-    m_out << "stage,step,gamma,phi,evals,wall_s,energy_pp,z,z_nr,max_force,status\n";
+    m_out << "stage,step,gamma,phi,evals,wall_s,energy_pp,z,z_nr,max_force,status,evals_below\n";
   }
   template <class Rec>
-  void write(const char* stage, const Rec& rec) {
+  void write(const char* stage, const Rec& rec, long evals_below) {
     const auto t1 = std::chrono::steady_clock::now();
     m_out << stage << "," << rec.step << "," << double(rec.gamma) << "," << double(rec.observed.phi) << ","
           << rec.relaxation.force_evaluations << "," << std::chrono::duration<double>(t1 - m_t0).count() << ","
           << double(rec.observed.energy_per_particle) << "," << rec.observed.contacts.z << "," << rec.observed.contacts.z_nr
-          << "," << double(rec.relaxation.max_force) << "," << to_string(rec.relaxation.status) << "\n";
+          << "," << double(rec.relaxation.max_force) << "," << to_string(rec.relaxation.status) << "," << evals_below << "\n";
     m_t0 = t1;
   }
 
@@ -54,7 +73,7 @@ class step_log {
 
 /// The cyclic path of cyclic_shear, step by step, with the optional extrapolated start.
 template <class Scene, class X, class M, class Conv>
-long cycles_traced(Scene& scene, X& x, M& minimizer, const Conv& conv, const trace_options& o, step_log& log) {
+long cycles_traced(Scene& scene, X& x, M& minimizer, const Conv& conv, long& noted, const trace_options& o, step_log& log) {
   using S = typename Scene::scalar_type;
   std::vector<S> path;
   const annealing_parameters p;  // the protocol's amplitude and strain step, from one place
@@ -78,10 +97,11 @@ long cycles_traced(Scene& scene, X& x, M& minimizer, const Conv& conv, const tra
         affine = x;
         if (last_step != 0 && u.cwiseAbs().maxCoeff() < S(o.extrapolate_below)) x += u * (step / last_step), ++extrapolated;
       }
+      noted = -1;
       auto rec = relax(scene, x, minimizer, conv, constant_volume{});
       rec.step = ++k;
       evals += rec.relaxation.force_evaluations;
-      log.write("cycle", rec);
+      log.write("cycle", rec, noted);
       if (dumping && rec.relaxation.force_evaluations > o.dump_above && dumped < 4) {
         auto at_start = scene;
         at_start.box().set_strain(strain_before);
@@ -108,14 +128,18 @@ int trace(const tools::po::variables_map& vm, const trace_options& o) {
     auto x = positions_of<Dim>(record);
     scene.check_distinct(x);
     step_log log(vm["csv"].as<std::string>());
-    const auto conv = tools::convergence_from(vm);
+    long noted = -1;
+    const noting_floor conv{tools::convergence_from(vm), o.note_below, &noted};
     return tools::with_minimizer(vm, [&](auto& minimizer) -> int {
       const auto t0 = std::chrono::steady_clock::now();
       compression_state<S> cs;
-      auto logged = [&](const auto& rec, const auto&, const auto&) { log.write("compress", rec); };
+      auto logged = [&](const auto& rec, const auto&, const auto&) {
+        log.write("compress", rec, noted);
+        noted = -1;
+      };
       isotropic_compression(scene, x, minimizer, conv, S(o.phi), annealing_parameters{}.compress_step, logged, cs, null_observer{});
       tools::summary("compression_evals", cs.force_evaluations);
-      tools::summary("cycle_evals", cycles_traced(scene, x, minimizer, conv, o, log));
+      tools::summary("cycle_evals", cycles_traced(scene, x, minimizer, conv, noted, o, log));
       tools::summary("wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       return 0;
     });
@@ -132,14 +156,16 @@ int main(int argc, char** argv) {
         ("phi", tools::po::value<double>()->default_value(0.653), "annealing density, above the input's")
         ("cycles", tools::po::value<long>()->default_value(5), "cycles of 0 -> 0.07 -> 0 -> -0.07 -> 0 (dgamma 1e-3)")
         ("extrapolate-below", tools::po::value<double>()->default_value(0), "extrapolate the non-affine displacement where its largest component is below this (0: never)")
+        ("note-below", tools::po::value<double>()->default_value(1e-20), "column evals_below: the evaluation at which E/N first fell below this")
         ("dump-above", tools::po::value<long>()->default_value(0), "write the start of steps that took more evaluations than this (0: never)")
         ("csv", tools::po::value<std::string>()->required(), "one row a minimization");
     tools::add_minimizer_options(desc);
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "trace-annealing: the cost of mechanical annealing, step by step")) return 0;
-    trace_options o{vm["phi"].as<double>(), vm["extrapolate-below"].as<double>(), vm["cycles"].as<long>(),
+    trace_options o{vm["phi"].as<double>(), vm["extrapolate-below"].as<double>(), vm["note-below"].as<double>(), vm["cycles"].as<long>(),
                     vm["dump-above"].as<long>()};
     if (o.dump_above <= 0) o.dump_above = std::numeric_limits<long>::max();
+    if (!(o.note_below >= 0)) detail::throw_invalid("--note-below is ", o.note_below, "; it must be >= 0");
     if (o.cycles < 1) detail::throw_invalid("--cycles is ", o.cycles, "; it must be >= 1");
     return tools::dispatch(3, "double", "harmonic", [&]<int Dim, class S, class Pot>() {
       if constexpr (Dim == 3 && std::is_same_v<S, double>) return trace<Dim, S, Pot>(vm, o);
