@@ -583,10 +583,16 @@ class edmd {
   /// Append the particles of cell c other than i to the candidates (evaluating a full batch
   /// into best/partner first).
   void gather(index_type i, int c, S& best, index_type& partner) noexcept {
+    if (m_cell_images) gather_from<true>(i, c, best, partner);
+    else gather_from<false>(i, c, best, partner);  // the hot path: no shift at all
+  }
+  template <bool Shifted>
+  void gather_from(index_type i, int c, S& best, index_type& partner) noexcept {
     const index_type* block = cell_block(c);
     const index_type* ids = block + 1;
     const index_type count = block[0];
-    const auto shift = image_shift(i, c);
+    std::array<S, Dim> shift{};
+    if constexpr (Shifted) shift = image_shift(i, c);
     S* const base = m_candidates.data();
     std::size_t m = m_n_candidates;
     for (int s = 0; s < count; ++s) {
@@ -600,7 +606,8 @@ class edmd {
       const particle& q = m_p_[static_cast<std::size_t>(j)];
       S* const out = base + m;
       for (int k = 0; k < Dim; ++k) {
-        out[static_cast<std::size_t>(k) * candidate_room] = q.r[k] + shift[k];  // + 0 (exact) from 4 cells up
+        if constexpr (Shifted) out[static_cast<std::size_t>(k) * candidate_room] = q.r[k] + shift[k];
+        else out[static_cast<std::size_t>(k) * candidate_room] = q.r[k];
         out[static_cast<std::size_t>(Dim + k) * candidate_room] = q.v[k];
       }
       out[2 * Dim * candidate_room] = q.t;
@@ -616,7 +623,6 @@ class edmd {
   /// that image is the minimum image (pair_quadratics takes it there).
   std::array<S, Dim> image_shift(index_type i, int c) const noexcept {
     std::array<S, Dim> shift{};
-    if (!m_cell_images) return shift;
     const auto& ci = m_b[static_cast<std::size_t>(i)].cc;
     for (int k = 0; k < Dim; ++k) {
       const int ck = c % m_nc[k];
