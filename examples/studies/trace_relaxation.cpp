@@ -46,6 +46,7 @@ int trace(const tools::po::variables_map& vm) {
       tools::summary("max_force", r.max_force);
       tools::summary("fallbacks", r.fallbacks);
       tools::summary("wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      if (vm.count("output")) tools::write_output(vm["output"].as<std::string>(), scene, x);
       return 0;
     };
     return tools::with_minimizer_or_newton(vm, run);
@@ -62,7 +63,8 @@ int main(int argc, char** argv) {
         ("dgamma", tools::po::value<double>()->default_value(1e-4), "affine shear step before the relaxation")
         ("potential", tools::po::value<std::string>()->default_value("harmonic"), "harmonic | hertzian")
         ("precision", tools::po::value<std::string>()->default_value("double"), tools::precision_choices)
-        ("csv", tools::po::value<std::string>()->required(), "trace output");
+        ("csv", tools::po::value<std::string>()->required(), "trace output")
+        ("output", tools::po::value<std::string>(), "write the relaxed configuration (to continue it with another minimizer)");
     tools::add_minimizer_options(desc, tools::minimizer_or_newton_help);
     tools::po::variables_map vm;
     if (!tools::parse(argc, argv, desc, vm, "trace-relaxation: residual against time")) return 0;
