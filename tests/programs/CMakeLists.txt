@@ -1,6 +1,6 @@
 # The command-line programs, run as a user runs them.
 if(JAMPACK_BUILD_EXAMPLES)
-  foreach(script generate_measure polish bad_input shear_jam shear_jam_bad_input shear_samples reproduce_smoke reproduce_dilatancy scan_summaries readme_example hard_spheres thermal_starts checkpoint_resume determinism)
+  foreach(script generate_measure polish bad_input shear_jam shear_jam_bad_input shear_samples reproduce_smoke reproduce_dilatancy scan_summaries readme_example hard_spheres thermal_starts checkpoint_resume determinism study_traces)
     add_test(NAME programs_${script}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                      ${CMAKE_CURRENT_BINARY_DIR}/${script})
