@@ -67,6 +67,7 @@ case $scale in
 esac
 case $jobs in '' | *[!0-9]* | 0) echo "reproduce.sh: --jobs is '$jobs'; it must be an integer >= 1" >&2; exit 2 ;; esac
 bin=${BIN:-build/bin}
+require_programs "$bin" jampack-jam jampack-shear
 root=${REPRODUCE_OUT:-out/reproduce}/$scale
 py=/usr/bin/python3
 

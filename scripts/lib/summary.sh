@@ -46,3 +46,13 @@ summary_not_run() {
   if [ "$1" -eq 4 ]; then echo "$2: running in another process, skipped here"
   else echo "$2: interrupted, no summary (rerun the scan to run it again)"; fi
 }
+
+# require_programs <bin dir> <program>...: exits 2 naming the first program that is missing, before
+# any run (without it every run of a scan fails at once and leaves an empty summary behind)
+require_programs() {
+  local dir=$1 p
+  shift
+  for p in "$@"; do
+    [ -x "$dir/$p" ] || { echo "${0##*/}: no program $dir/$p (build it, or point BIN at the folder that has it)" >&2; exit 2; }
+  done
+}

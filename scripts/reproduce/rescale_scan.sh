@@ -17,6 +17,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 source scripts/lib/summary.sh
 bin=${BIN:-build/bin}
+require_programs "$bin" jampack-shear
 [ $# -ge 3 ] || { echo "usage: rescale_scan.sh OUTDIR \"PHI ...\" FILE..." >&2; exit 2; }
 out=$1
 values=$2

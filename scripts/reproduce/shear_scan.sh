@@ -16,6 +16,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 source scripts/lib/summary.sh
 bin=${BIN:-build/bin}
+require_programs "$bin" jampack-shear
 out=$1
 values=$2
 n=${N:-500}; samples=${SAMPLES:-8}; seed=${SEED:-1}; jobs=${JOBS:-2}

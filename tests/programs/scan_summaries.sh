@@ -1,6 +1,7 @@
 # scripts/lib/summary.sh, which every scan script runs its runs through: a summary appears whole
 # when its run ends, an interrupted run (exit 3) leaves none, and a run that another scan is
-# working on (its lock held) is skipped, not run twice; once done the lock file is gone.
+# working on (its lock held) is skipped, not run twice; once done the lock file is gone. A scan
+# whose program is missing stops before any run, naming it, and writes nothing.
 root=$(cd "$(dirname "$0")/../.." && pwd)
 . "$(dirname "$0")/lib.sh"
 . "$root/scripts/lib/summary.sh"
@@ -23,4 +24,9 @@ check "and leaves no summary" "$([ -e b.txt ] || [ -e b.txt.partial ] && echo 1 
 check "its line" "$(summary_not_run 3 'P 1e-3 seed=2')" "v ~ /interrupted, no summary/"
 summary_run c.txt bash -c 'echo "status: failed"; exit 1'
 check "a failed run is a result (status 0, summary kept)" "$? $(cat c.txt)" "v == \"0 status: failed\""
+touch p_s1.data
+BIN="$PWD/nobin" bash "$root/scripts/reproduce/rescale_scan.sh" "$PWD/scan" "0.68" "$PWD/p_s1.data" > miss.out 2> miss.err
+check "a scan without its program exits 2" $? "v == 2"
+check "... naming it" "$(cat miss.err)" "v ~ /no program .*nobin\/jampack-shear/"
+check "... before any run (no output folder)" "$([ -e scan ] && echo 1 || echo 0)" "v == 0"
 finish
