@@ -24,9 +24,9 @@
 #   all       all of the above
 # Scales: smoke (N = 64, 2 samples: checks the pipeline in seconds, no physics), quick (N = 500,
 # 8 samples, P >= 1e-4, gamma to 1.5 at dgamma 1e-3: table-s1 3,200 CPU-s, about 30 min of 2
-# cores, and fig3a 1,770 CPU-s more; s2 and fig1 a day; fig4 at N = 1000 PD, 4 packings of about
-# 1,400 CPU-s each, their isotropic EOS (--from-phi-j) seconds each and 28 shear runs of 110-600 CPU-s:
-# about 2.5 hours of 2 cores; fig2-pd at N = 1000 PD, 4 packings at each of 2 phi_g, 300-1,250
+# cores, and fig3a 1,770 CPU-s more; s2 and fig1 a day; fig4 at N = 1000 PD, 4 packings of
+# 500-540 CPU-s each on an idle core (1,400 beside other runs), their isotropic EOS (--from-phi-j)
+# 15 s each and 28 shear runs of 42-146 s (110-600 beside other runs): about 40 minutes of 2 idle cores; fig2-pd at N = 1000 PD, 4 packings at each of 2 phi_g, 300-1,250
 # CPU-s each, and 40 constant-pressure runs to gamma 3, 140-1,700 CPU-s each: about 4.5 hours of 2 cores), paper (N = 2000, 20 samples, P down to 1e-5,
 # dgamma 1e-4: a cluster). Every run
 # writes its own summary and CSV under out/reproduce/<scale>/<target>/ (REPRODUCE_OUT replaces
